@@ -11,6 +11,7 @@
 
 #include "output.h"
 #include "railid/core/error.h"
+#include "railid/fe/fe_support.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
@@ -23,6 +24,9 @@ struct Options {
   std::string params_path;
   std::string irregularity_path;
   std::string engine = "exact";
+  std::string support;       // "" (default), continuous, discrete
+  std::string contact;       // "" (default), linear, hertz
+  std::string support_path;  // railid-fe-support/1 file
   double duration = 10.0;
   double rate = 2048.0;
   std::vector<double> x0;        // empty or one value
@@ -65,16 +69,70 @@ void ParseNoise(const std::string& text, SimulateOptions* o) {
   }
 }
 
-void Run(const Options& a) {
-  CheckOutputPath(a.out_path, {a.params_path, a.irregularity_path});
-  if (a.engine != "exact") {
+// The engine and, for the finite-element one, its support and contact.
+void ParseEngine(const Options& a,
+                 const Parameters<double>& p,
+                 SimulateOptions* o) {
+  if (a.engine != "exact" && a.engine != "fe") {
     throw InputError("",
                      "--engine",
                      "\"" + a.engine +
-                         "\": only the exact frequency-domain engine is built "
-                         "so far (the finite-element engine, --engine fe, is "
-                         "not implemented yet)");
+                         "\": expected \"exact\" (frequency domain) or "
+                         "\"fe\" (finite-element track, time domain)");
   }
+  const bool fe = a.engine == "fe";
+  for (const auto& [option, value] :
+       {std::pair<std::string, std::string>{"--support", a.support},
+        {"--contact", a.contact},
+        {"--support-file", a.support_path}}) {
+    if (!fe && !value.empty()) {
+      throw InputError("",
+                       option,
+                       "belongs to the finite-element engine; expected "
+                       "--engine fe as well");
+    }
+  }
+  if (!fe) return;
+  o->engine = SimulationEngine::kFe;
+  if (!a.support.empty() && a.support != "continuous" &&
+      a.support != "discrete") {
+    throw InputError("",
+                     "--support",
+                     "\"" + a.support +
+                         "\": expected \"continuous\" (the parameter set's "
+                         "Winkler foundation) or \"discrete\" (rail seats "
+                         "every 0.6 m, Zhai's values)");
+  }
+  if (!a.contact.empty() && a.contact != "linear" && a.contact != "hertz") {
+    throw InputError("",
+                     "--contact",
+                     "\"" + a.contact +
+                         "\": expected \"linear\" (sH, kH) or \"hertz\" "
+                         "(C_H delta^3/2 with loss of contact)");
+  }
+  o->fe_contact =
+      a.contact == "hertz" ? FeContactLaw::kHertz : FeContactLaw::kLinear;
+  if (!a.support_path.empty()) {
+    o->fe_support = LoadFeSupportFile(a.support_path, p);
+    if (!a.support.empty() && a.support != ToString(o->fe_support->type)) {
+      throw InputError(a.support_path,
+                       "/type",
+                       std::string("\"") + ToString(o->fe_support->type) +
+                           "\" contradicts --support " + a.support +
+                           "; expected the same support type (or no "
+                           "--support)");
+    }
+  } else if (a.support == "discrete") {
+    o->fe_support = DiscreteSupport();
+  } else {
+    o->fe_support = ContinuousSupport(p);
+  }
+}
+
+void Run(const Options& a) {
+  std::vector<std::string> inputs = {a.params_path, a.irregularity_path};
+  if (!a.support_path.empty()) inputs.push_back(a.support_path);
+  CheckOutputPath(a.out_path, inputs);
   SimulateOptions o;
   o.duration = a.duration;
   o.sample_rate = a.rate;
@@ -97,10 +155,18 @@ void Run(const Options& a) {
     RequireInRange(a.speed[0], 0.0, 1e4, "--v", "a speed in (0, 1e4) m/s");
     p.v = a.speed[0];
   }
+  ParseEngine(a, p, &o);
   const IrregularityInput irregularity =
       LoadIrregularityFile(a.irregularity_path);
   if (o.description.empty()) {
-    o.description = "Synthetic record (identify simulate, exact engine) of " +
+    std::string engine = "exact engine";
+    if (o.engine == SimulationEngine::kFe) {
+      engine = std::string("fe engine, ") + ToString(o.fe_support->type) +
+               " support" +
+               (a.support_path.empty() ? "" : " (" + a.support_path + ")") +
+               ", " + ToString(o.fe_contact) + " contact";
+    }
+    o.description = "Synthetic record (identify simulate, " + engine + ") of " +
                     a.params_path + " on " + a.irregularity_path;
   }
   const SimulationResult r =
@@ -126,13 +192,49 @@ void Run(const Options& a) {
                r.span[1],
                d.irregularity->values.size(),
                d.irregularity->dx);
-  std::fprintf(stderr,
-               "  FFT window %zu samples, %d exact evaluations of H(f); "
-               "dynamic force rms %.6g N, noise sigma %.6g N\n",
-               r.fft_size,
-               r.frf_evaluations,
-               r.dynamic_rms,
-               r.noise_sigma);
+  if (r.fe) {
+    const FeRecord& fe = *r.fe;
+    const FeDiscretisation& d = fe.discretisation;
+    std::fprintf(stderr,
+                 "  finite elements: %s support, %s contact; element %.4g m "
+                 "(shortest wavelength %.4g m at f_max %g Hz), dt %.4g s "
+                 "(%d steps per sample), window %.4g m (%d DOFs, margin %.3g "
+                 "m, absorbers 2 x %.3g m)\n",
+                 ToString(o.fe_support->type),
+                 ToString(o.fe_contact),
+                 d.element_size,
+                 d.shortest_wavelength,
+                 d.max_frequency,
+                 d.time_step,
+                 d.substeps,
+                 fe.window_length,
+                 fe.dofs,
+                 d.margin,
+                 d.absorber_length);
+    std::fprintf(stderr,
+                 "  %ld time steps from the static start, %d "
+                 "factorisations; smallest contact force %.6g N%s\n",
+                 fe.steps,
+                 fe.factorisations,
+                 fe.min_contact_force,
+                 fe.contact_loss_steps > 0
+                     ? (", contact lost at " +
+                        std::to_string(fe.contact_loss_steps) + " steps")
+                           .c_str()
+                     : "");
+    std::fprintf(stderr,
+                 "  dynamic force rms %.6g N, noise sigma %.6g N\n",
+                 r.dynamic_rms,
+                 r.noise_sigma);
+  } else {
+    std::fprintf(stderr,
+                 "  FFT window %zu samples, %d exact evaluations of H(f); "
+                 "dynamic force rms %.6g N, noise sigma %.6g N\n",
+                 r.fft_size,
+                 r.frf_evaluations,
+                 r.dynamic_rms,
+                 r.noise_sigma);
+  }
   WriteResult(DatasetToJson(d).dump() + "\n", a.out_path);
 }
 
@@ -153,8 +255,24 @@ void AddSimulateCommand(CLI::App& app) {
                   "docs/irregularity.md)")
       ->required()
       ->type_name("FILE");
-  cmd->add_option("--engine", a->engine, "exact (frequency domain)")
+  cmd->add_option("--engine",
+                  a->engine,
+                  "exact (frequency domain) or fe (finite-element track, "
+                  "Newmark time stepping; docs/fe-engine.md)")
       ->capture_default_str();
+  cmd->add_option("--support",
+                  a->support,
+                  "fe: continuous (the parameter set's s, k; default) or "
+                  "discrete (rail seats, Zhai's values)");
+  cmd->add_option("--contact",
+                  a->contact,
+                  "fe: linear (sH, kH; default) or hertz (C_H delta^3/2, "
+                  "loss of contact)");
+  cmd->add_option("--support-file",
+                  a->support_path,
+                  "fe: support description (railid-fe-support/1: values, "
+                  "segments along the track)")
+      ->type_name("FILE");
   cmd->add_option(
          "--v", a->speed, "Speed [m/s] (overrides the parameter set's v)")
       ->expected(1);

@@ -215,7 +215,7 @@ TEST(SimulateCommand, BadNoiseAndEngineExitTwoWithoutOutput) {
        std::vector<std::array<std::string, 3>>{
            {"--noise", "2 %", "--noise"},
            {"--noise", "-3", "--noise"},
-           {"--engine", "fe", "not implemented yet"},
+           {"--engine", "fem", "--engine"},
            {"--rate", "0", "--rate"},
            {"--v", "-5", "--v"}}) {
     const std::string out = dir.Path("d.json");

@@ -30,19 +30,6 @@ constexpr double kPi = 3.14159265358979323846;
 // does not reach the last samples.
 constexpr double kLeadOutWidths = 50.0;
 
-// C-infinity step: 1 below f_pass, 0 above f_stop, 1 - S(u) in between with
-// S(u) = e^{-1/u} / (e^{-1/u} + e^{-1/(1-u)}). Its kernel has
-// super-algebraically decaying tails (a raised cosine's decay only like
-// t^-3, which the direct contact-spring feedthrough, ~sH r, makes visible).
-double Taper(double f, double f_pass, double f_stop) {
-  if (f <= f_pass) return 1.0;
-  if (f >= f_stop) return 0.0;
-  const double u = (f - f_pass) / (f_stop - f_pass);
-  const double a = std::exp(-1.0 / u);
-  const double b = std::exp(-1.0 / (1.0 - u));
-  return b / (a + b);
-}
-
 // Taper band [f_pass, f_stop] for record rate fs (the same for every
 // oversampling factor: oversampling only refines the input's sampling).
 std::array<double, 2> TaperBand(double fs, int /*p*/) {
@@ -55,6 +42,19 @@ double LeadOutSeconds(double fs, int p) {
 }
 
 }  // namespace
+
+// C-infinity step: 1 below f_pass, 0 above f_stop, 1 - S(u) in between with
+// S(u) = e^{-1/u} / (e^{-1/u} + e^{-1/(1-u)}). Its kernel has
+// super-algebraically decaying tails (a raised cosine's decay only like
+// t^-3, which the direct contact-spring feedthrough, ~sH r, makes visible).
+double AntiAliasingTaper(double f, double f_pass, double f_stop) {
+  if (f <= f_pass) return 1.0;
+  if (f >= f_stop) return 0.0;
+  const double u = (f - f_pass) / (f_stop - f_pass);
+  const double a = std::exp(-1.0 / u);
+  const double b = std::exp(-1.0 / (1.0 - u));
+  return b / (a + b);
+}
 
 double SynthesisLeadOut(double sample_rate, int oversampling) {
   return LeadOutSeconds(sample_rate, oversampling);
@@ -163,7 +163,7 @@ double RecordWindow::frequency(std::size_t k) const {
 }
 
 double RecordWindow::taper(std::size_t k) const {
-  return Taper(frequency(k), taper_band_[0], taper_band_[1]);
+  return AntiAliasingTaper(frequency(k), taper_band_[0], taper_band_[1]);
 }
 
 void RecordWindow::Apply(

@@ -39,6 +39,10 @@ namespace railid {
 /// the anti-aliasing taper takes them to zero at f_s/2.
 inline constexpr double kRecordExactFraction = 0.8;
 
+/// The anti-aliasing weight: 1 below f_pass, 0 above f_stop and a C-infinity
+/// step in between (also used by the finite-element engine's decimation).
+double AntiAliasingTaper(double f, double f_pass, double f_stop);
+
 /// How long before the record the irregularity must be known.
 struct LeadIn {
   double seconds = 0.0;     ///< T_lead [s]

@@ -64,6 +64,17 @@ void CheckOptions(const SimulateOptions& o) {
   if (o.band_hz &&
       !((*o.band_hz)[0] >= 0.0 && (*o.band_hz)[0] < (*o.band_hz)[1]))
     fail("--band", "expected 0 <= f_lo < f_hi Hz");
+  if (o.engine == SimulationEngine::kExact) {
+    if (o.fe_support)
+      fail("--support",
+           "a track support belongs to the finite-element engine; expected "
+           "--engine fe (the exact engine's track is the parameter set's "
+           "continuous foundation)");
+    if (o.fe_contact != FeContactLaw::kLinear)
+      fail("--contact",
+           "the nonlinear Hertz contact belongs to the finite-element "
+           "engine; expected --engine fe (the exact engine is linear)");
+  }
 }
 
 }  // namespace
@@ -105,8 +116,17 @@ SimulationResult Simulate(const Parameters<double>& params,
   synthesis.oversampling = o.oversampling;
 
   const double v = params.v;
-  // Span relative to x0 (IrregularitySpan is affine in x0).
-  const std::array<double, 2> rel = IrregularitySpan(model, 0.0, synthesis);
+  const bool fe = o.engine == SimulationEngine::kFe;
+  FeOptions fe_options;
+  fe_options.sample_rate = o.sample_rate;
+  fe_options.samples = synthesis.samples;
+  fe_options.contact = o.fe_contact;
+  fe_options.irregularity_oversampling = o.oversampling;
+  if (fe) fe_options.lead_in = FeLeadIn(fe_options, out.lead_in.decay_rate);
+  // Span relative to x0 (both spans are affine in x0).
+  const std::array<double, 2> rel =
+      fe ? FeIrregularitySpan(params, 0.0, fe_options, fe_options.lead_in)
+         : IrregularitySpan(model, 0.0, synthesis);
   SampledProfile profile;
   double x0 = 0.0;
   if (const auto* sampled = std::get_if<SampledProfile>(&irregularity)) {
@@ -144,17 +164,34 @@ SimulationResult Simulate(const Parameters<double>& params,
   }
   out.span = {x0 + rel[0], x0 + rel[1]};
 
-  const SynthesizedRecord rec = SynthesizeRecord(
-      model,
-      [&](double x) { return EvaluateProfile(profile, x); },
-      x0,
-      synthesis);
-  out.fft_size = rec.fft_size;
-  out.frf_evaluations = rec.frf_evaluations;
-  out.dynamic_rms = RecordRms(rec.dynamic_force);
+  const auto r = [&](double x) { return EvaluateProfile(profile, x); };
+  std::array<std::vector<double>, 4> forces;
+  if (fe) {
+    const FeSupport support =
+        o.fe_support ? *o.fe_support : ContinuousSupport(params);
+    FeRecord rec = SimulateFe(params, support, r, x0, fe_options);
+    out.dynamic_rms = RecordRms(rec.dynamic_force);
+    forces = std::move(rec.contact_force);
+    for (int i = 0; i < 4; ++i) {
+      rec.dynamic_force[i].clear();
+      rec.rail_deflection[i].clear();
+    }
+    out.lead_in.seconds = rec.lead_in;
+    if (rec.newton_failures > 0) {
+      out.notes.push_back(std::to_string(rec.newton_failures) +
+                          " time steps of the Hertz contact did not converge "
+                          "to the tolerance (the last iterate was kept)");
+    }
+    out.fe = std::move(rec);
+  } else {
+    const SynthesizedRecord rec = SynthesizeRecord(model, r, x0, synthesis);
+    out.fft_size = rec.fft_size;
+    out.frf_evaluations = rec.frf_evaluations;
+    out.dynamic_rms = RecordRms(rec.dynamic_force);
+    forces = rec.contact_force;
+  }
   out.noise_sigma = o.noise_relative > 0.0 ? o.noise_relative * out.dynamic_rms
                                            : o.noise_sigma;
-  std::array<std::vector<double>, 4> forces = rec.contact_force;
   if (out.noise_sigma > 0.0)
     AddGaussianNoise(out.noise_sigma, o.noise_seed, &forces);
   for (auto& channel : forces)

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // `identify simulate` as a library call: parameters and an irregularity in,
-// a railid-dataset/1 record out (exact engine: record.h), with seeded
-// measurement noise and the dataset's truth and fit blocks. Deterministic:
-// the same inputs give the same dataset bit for bit.
+// a railid-dataset/1 record out (exact engine: record.h; or the
+// finite-element engine: fe/fe_record.h), with seeded measurement noise and
+// the dataset's truth and fit blocks. Deterministic: the same inputs give
+// the same dataset bit for bit.
 #ifndef RAILID_RESPONSE_SIMULATE_H_
 #define RAILID_RESPONSE_SIMULATE_H_
 
@@ -13,6 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "railid/fe/fe_options.h"
+#include "railid/fe/fe_record.h"
+#include "railid/fe/fe_support.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/params/parameters.h"
@@ -20,7 +24,20 @@
 
 namespace railid {
 
+/// Which engine makes the record.
+enum class SimulationEngine {
+  kExact,  ///< frequency domain, exact for the paper's model (record.h)
+  kFe,     ///< finite-element track, time domain (fe/fe_record.h)
+};
+
 struct SimulateOptions {
+  SimulationEngine engine = SimulationEngine::kExact;  ///< the engine
+  /// FE only: the track support (nullopt: continuous, the parameter set's
+  /// s and k); InputError("--support") with the exact engine.
+  std::optional<FeSupport> fe_support;
+  /// FE only: the contact law (InputError("--contact") with the exact
+  /// engine when not linear).
+  FeContactLaw fe_contact = FeContactLaw::kLinear;
   double duration = 10.0;       ///< record length T [s]; n = round(T f_s)
   double sample_rate = 2048.0;  ///< f_s [Hz]
   /// Carbody centre at the first sample [m]; nullopt: the earliest position
@@ -59,13 +76,16 @@ struct SimulationResult {
   double noise_sigma = 0.0;        ///< noise actually added [N]
   std::array<double, 2> span;      ///< irregularity positions used [m]
   std::vector<std::string> notes;  ///< for the user (stderr)
+  /// FE engine: the run's account (its force arrays are left empty).
+  std::optional<FeRecord> fe;
 };
 
 /// Validates the options (InputError naming the option: "--duration", ...),
 /// requires v > 0 and a stable system (InputError at "/v" of params_file),
 /// checks that a sampled profile covers the span (InputError at
 /// `irregularity_file` "/values" naming the shortfall in metres), and
-/// synthesises the record.
+/// synthesises the record. The FE engine's span is shorter: its lead-in is
+/// FeLeadIn (static start, tolerance 1e-3) instead of RequiredLeadIn's.
 SimulationResult Simulate(const Parameters<double>& params,
                           const std::string& params_file,
                           const IrregularityInput& irregularity,
