@@ -6,28 +6,50 @@
 // sees the box [truth / 4, 4 truth] only.
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
 #include "railid/identification/fit.h"
+#include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
 #include "railid/response/simulate.h"
 
 namespace {
 
+// The bundled datasets' irregularity (German low, 0.5-80 m, plus Sato's rail
+// roughness on its own 3-500 mm band), as `identify simulate` would use it.
 railid::Dataset Record() {
   railid::Parameters<double> p = railid::LoadParametersFile(
       RAILID_SOURCE_DIR "/datasets/params/manchester_ballasted.json");
   p.contact.kH = 5e4;
-  railid::IrregularitySpec spec;
-  railid::SpectrumComponent german;
-  german.spectrum = railid::IrregularitySpectrum::kGermanLow;
-  spec.components.push_back(german);
-  railid::SpectrumComponent rough;
-  rough.spectrum = railid::IrregularitySpectrum::kRailRoughness;
-  rough.harmonics = 20000;
-  spec.components.push_back(rough);
+  const railid::IrregularitySpec spec =
+      std::get<railid::IrregularitySpec>(railid::LoadIrregularityFile(
+          RAILID_SOURCE_DIR "/datasets/irregularity/german_low_rough.json"));
   railid::SimulateOptions o;
   o.duration = 10.0;
   o.noise_relative = 0.02;
   return railid::Simulate(p, "P.json", spec, "", o).dataset;
+}
+
+// Counters: the fit's own clock, its iterations and residual evaluations,
+// and the largest relative error of the estimates against the truth.
+void Run(const railid::Dataset& d,
+         const railid::FitOptions& o,
+         benchmark::State& state) {
+  railid::FitSummary summary;
+  for (auto _ : state) summary = railid::Fit(d, o);
+  state.counters["fit_time_s"] = summary.time_s;
+  state.counters["iterations"] = summary.iterations;
+  state.counters["evaluations"] = summary.evaluations;
+  const double truth[] = {9.4e7, 5.3e4, 2.22e9, 5e4};
+  double worst = 0.0;
+  for (int m = 0; m < 4; ++m)
+    worst =
+        std::max(worst, std::abs(summary.estimate[m] - truth[m]) / truth[m]);
+  state.counters["max_rel_error"] = worst;
+  for (int m = 0; m < 4; ++m)
+    state.counters["est_" + summary.free[m].name] = summary.estimate[m];
 }
 
 void BM_FitLocal4Parameters10s(benchmark::State& state) {
@@ -38,7 +60,7 @@ void BM_FitLocal4Parameters10s(benchmark::State& state) {
   d.params.contact.kH *= 0.5;
   railid::FitOptions o;
   o.method = railid::FitMethod::kLocal;
-  for (auto _ : state) benchmark::DoNotOptimize(railid::Fit(d, o));
+  Run(d, o, state);
 }
 BENCHMARK(BM_FitLocal4Parameters10s)->Unit(benchmark::kSecond)->Iterations(1);
 
@@ -55,7 +77,7 @@ void BM_FitGlobal4Parameters10s(benchmark::State& state) {
   d.params.track.k = truth[1] * 4.0;
   d.params.contact.sH = truth[2] / 4.0;
   d.params.contact.kH = truth[3] * 4.0;
-  for (auto _ : state) benchmark::DoNotOptimize(railid::Fit(d, o));
+  Run(d, o, state);
 }
 BENCHMARK(BM_FitGlobal4Parameters10s)->Unit(benchmark::kSecond)->Iterations(1);
 

@@ -27,8 +27,18 @@ constexpr double kNullDirectionShare = 0.3;
 constexpr double kBoxMargin = 0.5;
 // Iteration cap of the band-power stage.
 constexpr int kCoarseIterations = 30;
-// Initial trust-region radius of Levenberg-Marquardt (see Fit).
+// Initial trust-region radius of Levenberg-Marquardt (see Fit) of the first
+// stage, and of a record stage that starts from the band-power optimum,
+// already inside the record residual's basin, where Gauss-Newton steps are
+// accurate and a strongly damped start only costs iterations.
 constexpr double kInitialRadius = 1e-2;
+constexpr double kPolishRadius = 1e2;
+// Record-stage stop: near the optimum cost = m sigma^2 / 2 and an error of
+// e standard errors adds e^2 sigma^2 / 2, so a relative change of 1e-10 is
+// e = sqrt(1e-10 m), 2.5e-3 for m = 64 000 residuals; 1e-10 in u is ~1e-9
+// relative in a log-scaled parameter. Both far below what the fit reports.
+constexpr double kRecordFunctionTolerance = 1e-10;
+constexpr double kParameterTolerance = 1e-10;
 // Huber and Cauchy scales in units of the noise deviation (95 % efficiency).
 constexpr double kHuberScale = 1.345;
 constexpr double kCauchyScale = 2.385;
@@ -296,14 +306,15 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
     solver.max_num_iterations =
         coarse ? std::min(options.max_iterations, kCoarseIterations)
                : options.max_iterations;
-    solver.function_tolerance = coarse ? 1e-8 : 1e-14;
-    solver.parameter_tolerance = 1e-12;
+    solver.function_tolerance = coarse ? 1e-8 : kRecordFunctionTolerance;
+    solver.parameter_tolerance = kParameterTolerance;
     solver.gradient_tolerance = 1e-16;
     solver.logging_type = ceres::SILENT;
     // Start strongly damped (Ceres' LM parameter is 1 / radius on the
     // Jacobi-scaled problem) so that the first step cannot jump across the
     // box to a far, wrong basin; the radius grows as steps succeed.
-    solver.initial_trust_region_radius = kInitialRadius;
+    solver.initial_trust_region_radius =
+        stage_index == 0 ? kInitialRadius : kPolishRadius;
     Progress progress(options, &out.cost_history);
     solver.callbacks.push_back(&progress);
     ceres::Solve(solver, &problem, &summary);

@@ -131,6 +131,65 @@ bool ContactForceMatrixT(const Parameters<T>& p,
   return true;
 }
 
+/// H_ij(f) [N/m] as ContactForceMatrixT when only track and contact
+/// parameters carry derivative lanes: the vehicle enters through its
+/// wheelset dynamic stiffness S(w) [N/m] at w = i 2 pi f
+/// (ContactForceEvaluator::WheelsetDynamicStiffness of the fixed vehicle),
+/// and the contact spring, the vehicle and the track are compliances in
+/// series (the Schur complement of the block system on the contact forces,
+/// docs/forced-response.md sec. 1):
+///   H = -(I + S X)^-1 S,  X = I / h + G,  h = sH + kH w,
+/// a 4 x 4 solve instead of the 14 x 14 one; lanes by forward mode,
+///   A0 y_m = -(S X_m) y0.
+/// Returns false where the track roots are not valid.
+template <typename T>
+bool ContactForceMatrixFixedVehicleT(const Parameters<T>& p,
+                                     const Eigen::Matrix4cd& S,
+                                     const CoupledModel& reference,
+                                     double frequency_hz,
+                                     Transfer4<T>* H) {
+  using Lanes = ScalarLanes<T>;
+  constexpr int kN = Lanes::kLanes;
+  using Cx = std::complex<double>;
+  const double omega = 6.283185307179586 * frequency_hz;
+  const Complex<T> w(T(0.0), T(omega));
+  const TrackRoots<T> roots = SolveTrackRoots<T>(p.track, p.v, w);
+  if (!roots.valid) return false;
+  std::array<T, 4> L;
+  for (int i = 0; i < 4; ++i) L[i] = T(reference.L[i]);
+  const auto G = ReceptanceMatrix<T>(roots, L);
+  const Complex<T> h = Complex<T>(p.contact.sH) + w * p.contact.kH;
+  const Complex<T> inverse_h = Complex<T>(T(1.0)) / h;
+  Eigen::Matrix4cd X0;
+  std::array<Eigen::Matrix4cd, (kN > 0 ? kN : 1)> Xm;
+  for (int i = 0; i < 4; ++i) {
+    for (int j = 0; j < 4; ++j) {
+      Complex<T> x = G[i][j];
+      if (i == j) x += inverse_h;
+      X0(i, j) = Cx(Lanes::Value(x.re), Lanes::Value(x.im));
+      for (int m = 0; m < kN; ++m)
+        Xm[m](i, j) = Cx(Lanes::Lane(x.re, m), Lanes::Lane(x.im, m));
+    }
+  }
+  const Eigen::PartialPivLU<Eigen::Matrix4cd> lu(Eigen::Matrix4cd::Identity() +
+                                                 S * X0);
+  const Eigen::Matrix4cd y0 = -lu.solve(S);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j)
+      (*H)[i][j] = Complex<T>(Lanes::Make(y0(i, j).real()),
+                              Lanes::Make(y0(i, j).imag()));
+  for (int m = 0; m < kN; ++m) {
+    const Eigen::Matrix4cd ym = -lu.solve(S * (Xm[m] * y0));
+    for (int i = 0; i < 4; ++i) {
+      for (int j = 0; j < 4; ++j) {
+        Lanes::SetLane(&(*H)[i][j].re, m, ym(i, j).real());
+        Lanes::SetLane(&(*H)[i][j].im, m, ym(i, j).imag());
+      }
+    }
+  }
+  return true;
+}
+
 }  // namespace railid
 
 #endif  // RAILID_IDENTIFICATION_MODEL_TRANSFER_H_

@@ -10,11 +10,20 @@
 #include "railid/core/error.h"
 #include "railid/coupled/static_solution.h"
 #include "railid/identification/model_transfer.h"
+#include "railid/response/fast_frf.h"
 
 namespace railid {
 namespace {
 
 constexpr int kStencil = 6;  // Lagrange points per interpolation
+constexpr double kPi = 3.14159265358979323846;
+
+// Parameters that leave the vehicle's matrices unchanged (v is in no group:
+// it also sets the air drag).
+bool IsTrackOrContactParameter(const FreeParameter& f) {
+  const std::string group = ParameterTable()[f.index].group;
+  return group == "track" || group == "contact";
+}
 
 std::string Hz(double f) {
   std::ostringstream s;
@@ -34,14 +43,6 @@ std::vector<double> NodeGrid(const ResidualOptions& o, double f_max) {
     f.push_back(x);
   f.push_back(f_max);
   return f;
-}
-
-std::vector<std::complex<double>> RecordSpectrum(const std::vector<double>& x) {
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<std::complex<double>> spectrum;
-  fft.fwd(spectrum, x);
-  return spectrum;
 }
 
 }  // namespace
@@ -129,7 +130,11 @@ RecordResidual::RecordResidual(const Dataset& dataset,
   }
   num_residuals_ = 2 * 4 * static_cast<int>(band_bins_.size());
   measured_components_.resize(num_residuals_);
-  BandComponents(record.contact_force, measured_components_.data());
+  {
+    SynthesisWorkspace workspace;
+    BandComponents(
+        record.contact_force, &workspace, measured_components_.data());
+  }
   for (std::size_t b = 0; b < band_bins_.size();) {
     std::size_t e = b + 1;
     while (e < band_bins_.size() &&
@@ -165,6 +170,13 @@ RecordResidual::RecordResidual(const Dataset& dataset,
   }
 
   nodes_ = NodeGrid(options, fs / 2.0);
+  if (std::all_of(free_.begin(), free_.end(), IsTrackOrContactParameter)) {
+    const ContactForceEvaluator evaluator(*reference_);
+    for (double f : nodes_) {
+      node_S_.push_back(evaluator.WheelsetDynamicStiffness(
+          std::complex<double>(0.0, 2.0 * kPi * f)));
+    }
+  }
   const int last = static_cast<int>(nodes_.size()) - kStencil;
   RAILID_CHECK(last >= 0, "too few nodes");
   for (std::size_t k = 0; k < window_->active_bins(); ++k) {
@@ -191,8 +203,29 @@ Parameters<double> RecordResidual::ParametersAt(const double* u) const {
   return ApplyFree<double>(dataset_.params, free_, u);
 }
 
+std::unique_ptr<SynthesisWorkspace> RecordResidual::Acquire() const {
+  std::lock_guard<std::mutex> lock(pool_mutex_);
+  if (pool_.empty()) return std::make_unique<SynthesisWorkspace>();
+  std::unique_ptr<SynthesisWorkspace> workspace = std::move(pool_.back());
+  pool_.pop_back();
+  return workspace;
+}
+
+void RecordResidual::Release(
+    std::unique_ptr<SynthesisWorkspace> workspace) const {
+  std::lock_guard<std::mutex> lock(pool_mutex_);
+  pool_.push_back(std::move(workspace));
+}
+
+bool RecordResidual::NodeValues(const Parameters<double>& p,
+                                std::vector<Eigen::Matrix4cd>* node_H) const {
+  const ContactForceEvaluator evaluator(BuildCoupledModel(p));
+  return evaluator.EvaluateSweep(nodes_, node_H);
+}
+
 void RecordResidual::Synthesize(
     const std::vector<Eigen::Matrix4cd>& node_H,
+    SynthesisWorkspace* workspace,
     std::array<std::vector<double>, 4>* dynamic) const {
   window_->Apply(
       [&](std::size_t k, Eigen::Matrix4cd* H) {
@@ -201,17 +234,21 @@ void RecordResidual::Synthesize(
         *H = w[0] * node_H[s];
         for (int a = 1; a < kStencil; ++a) *H += w[a] * node_H[s + a];
       },
-      dynamic);
+      dynamic,
+      workspace);
 }
 
 void RecordResidual::BandComponents(
-    const std::array<std::vector<double>, 4>& dynamic, double* out) const {
+    const std::array<std::vector<double>, 4>& dynamic,
+    SynthesisWorkspace* workspace,
+    double* out) const {
   const double scale =
       std::sqrt(2.0 / static_cast<double>(dataset_.record.size()));
   const std::size_t bins = band_bins_.size();
+  workspace->fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  std::vector<std::complex<double>>& spectrum = workspace->spectrum[0];
   for (int i = 0; i < 4; ++i) {
-    const std::vector<std::complex<double>> spectrum =
-        RecordSpectrum(dynamic[i]);
+    workspace->fft.fwd(spectrum, dynamic[i]);
     for (std::size_t b = 0; b < bins; ++b) {
       out[2 * (i * bins + b)] = scale * spectrum[band_bins_[b]].real();
       out[2 * (i * bins + b) + 1] = scale * spectrum[band_bins_[b]].imag();
@@ -228,15 +265,7 @@ bool RecordResidual::ModelComponents(
   std::vector<Eigen::Matrix4cd> value(nodes);
   std::array<std::vector<Eigen::Matrix4cd>, (N > 0 ? N : 1)> lanes;
   if constexpr (N == 0) {
-    const Parameters<double> p = ParametersAt(u);
-    const DirectVehicle<double> vehicle = AssembleDirectVehicle(p);
-    Transfer4<double> H;
-    for (std::size_t q = 0; q < nodes; ++q) {
-      if (!ContactForceMatrixT(p, vehicle, *reference_, nodes_[q], &H))
-        return false;
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) value[q](i, j) = {H[i][j].re, H[i][j].im};
-    }
+    if (!NodeValues(ParametersAt(u), &value)) return false;
   } else {
     using Jet = ceres::Jet<double, N>;
     std::array<Jet, N> uj;
@@ -246,8 +275,12 @@ bool RecordResidual::ModelComponents(
     for (auto& lane : lanes) lane.resize(nodes);
     Transfer4<Jet> H;
     for (std::size_t q = 0; q < nodes; ++q) {
-      if (!ContactForceMatrixT(p, vehicle, *reference_, nodes_[q], &H))
-        return false;
+      const bool ok =
+          node_S_.empty()
+              ? ContactForceMatrixT(p, vehicle, *reference_, nodes_[q], &H)
+              : ContactForceMatrixFixedVehicleT(
+                    p, node_S_[q], *reference_, nodes_[q], &H);
+      if (!ok) return false;
       for (int i = 0; i < 4; ++i) {
         for (int j = 0; j < 4; ++j) {
           value[q](i, j) = {H[i][j].re.a, H[i][j].im.a};
@@ -257,15 +290,18 @@ bool RecordResidual::ModelComponents(
       }
     }
   }
+  std::unique_ptr<SynthesisWorkspace> workspace = Acquire();
   std::array<std::vector<double>, 4> dynamic;
-  Synthesize(value, &dynamic);
+  Synthesize(value, workspace.get(), &dynamic);
   value_components->resize(num_residuals_);
-  BandComponents(dynamic, value_components->data());
+  BandComponents(dynamic, workspace.get(), value_components->data());
   lane_components->resize(static_cast<std::size_t>(N) * num_residuals_);
   for (int m = 0; m < N; ++m) {
-    Synthesize(lanes[m], &dynamic);
-    BandComponents(dynamic, lane_components->data() + m * num_residuals_);
+    Synthesize(lanes[m], workspace.get(), &dynamic);
+    BandComponents(
+        dynamic, workspace.get(), lane_components->data() + m * num_residuals_);
   }
+  Release(std::move(workspace));
   return true;
 }
 
@@ -351,17 +387,11 @@ bool RecordResidual::Evaluate(const double* u,
 std::array<std::vector<double>, 4> RecordResidual::ModelRecord(
     const double* u) const {
   const Parameters<double> p = ParametersAt(u);
-  const DirectVehicle<double> vehicle = AssembleDirectVehicle(p);
-  std::vector<Eigen::Matrix4cd> value(nodes_.size());
-  Transfer4<double> H;
-  for (std::size_t q = 0; q < nodes_.size(); ++q) {
-    RAILID_CHECK(ContactForceMatrixT(p, vehicle, *reference_, nodes_[q], &H),
-                 "track roots not valid at " << nodes_[q] << " Hz");
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) value[q](i, j) = {H[i][j].re, H[i][j].im};
-  }
+  std::vector<Eigen::Matrix4cd> value;
+  RAILID_CHECK(NodeValues(p, &value), "track roots not valid on the nodes");
   std::array<std::vector<double>, 4> forces;
-  Synthesize(value, &forces);
+  SynthesisWorkspace workspace;
+  Synthesize(value, &workspace, &forces);
   const StaticSolution<double> statics = SolveStaticDirect(p);
   for (int i = 0; i < 4; ++i)
     for (double& x : forces[i]) x += statics.contact_force[i];

@@ -20,6 +20,7 @@
 #include <array>
 #include <complex>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -105,10 +106,18 @@ class RecordResidual {
                            std::vector<double>* lanes) const;
   // Band bins of the record DFT of a dynamic record, as residual components.
   void BandComponents(const std::array<std::vector<double>, 4>& dynamic,
+                      SynthesisWorkspace* workspace,
                       double* out) const;
   // The dynamic record for node values `node_H` (interpolated to the bins).
   void Synthesize(const std::vector<Eigen::Matrix4cd>& node_H,
+                  SynthesisWorkspace* workspace,
                   std::array<std::vector<double>, 4>* dynamic) const;
+  // H at the nodes by the fast evaluator (values only).
+  bool NodeValues(const Parameters<double>& p,
+                  std::vector<Eigen::Matrix4cd>* node_H) const;
+  // A workspace from the pool (or a new one); give it back with Release.
+  std::unique_ptr<SynthesisWorkspace> Acquire() const;
+  void Release(std::unique_ptr<SynthesisWorkspace> workspace) const;
 
   Dataset dataset_;
   std::vector<std::string> notes_;
@@ -119,6 +128,9 @@ class RecordResidual {
   double lead_in_ = 0.0;
   std::array<double, 2> band_;
   std::vector<double> nodes_;  // [Hz]
+  // When no free parameter acts on the vehicle: its wheelset dynamic
+  // stiffness S(i 2 pi f) at the nodes (the 4 x 4 Jet path); else empty.
+  std::vector<Eigen::Matrix4cd> node_S_;
   // Per active window bin: first node of its 6-point stencil and weights.
   std::vector<int> stencil_;
   std::vector<std::array<double, 6>> weights_;
@@ -129,6 +141,10 @@ class RecordResidual {
   std::vector<std::array<int, 2>> power_bands_;
   std::vector<double> measured_log_power_;
   int num_residuals_ = 0;
+  // FFT plans survive between evaluations (their twiddles cost as much as a
+  // transform); a pool rather than one object keeps Evaluate thread-safe.
+  mutable std::mutex pool_mutex_;
+  mutable std::vector<std::unique_ptr<SynthesisWorkspace>> pool_;
 };
 
 }  // namespace railid

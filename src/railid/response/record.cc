@@ -168,29 +168,48 @@ double RecordWindow::taper(std::size_t k) const {
 
 void RecordWindow::Apply(
     const std::function<void(std::size_t, Eigen::Matrix4cd*)>& transfer,
-    std::array<std::vector<double>, 4>* dynamic) const {
-  const std::size_t bins = n_ / 2 + 1;
-  std::array<std::vector<std::complex<double>>, 4> F;
+    std::array<std::vector<double>, 4>* dynamic,
+    SynthesisWorkspace* workspace) const {
+  SynthesisWorkspace local;
+  SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
+  ws.fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  // F vanishes from f_s/2 (the taper), so the record samples, every p-th
+  // internal sample, are the n/p-point inverse of bins 0..n/(2p) once the
+  // offset of the first sample from the coarse grid is a phase ramp
+  // (Oppenheim & Schafer, Discrete-Time Signal Processing, sec. 4.6).
+  const int p = options_.oversampling;
+  const std::size_t coarse = n_ % (2 * p) == 0 ? n_ / p : n_;
+  const std::size_t stride = coarse == n_ ? p : 1;
+  const std::size_t shift = coarse == n_ ? 0 : first_ % p;
+  const std::size_t start = coarse == n_ ? first_ : first_ / p;
+  const std::size_t bins = coarse / 2 + 1;
+  RAILID_CHECK(active_bins_ <= bins - (coarse == n_ ? 0 : 1),
+               "active bins " << active_bins_ << " of " << bins);
+  const double scale = static_cast<double>(coarse) / static_cast<double>(n_);
+  const double ramp =
+      2.0 * kPi * static_cast<double>(shift) / static_cast<double>(n_);
+  std::array<std::vector<std::complex<double>>, 4>& F = ws.spectrum;
   for (auto& channel : F) channel.assign(bins, 0.0);
   Eigen::Matrix4cd H;
   for (std::size_t k = 0; k < active_bins_; ++k) {
     transfer(k, &H);
-    H *= taper(k);
+    const std::complex<double> weight =
+        scale * taper(k) *
+        (shift == 0 ? std::complex<double>(1.0)
+                    : std::polar(1.0, ramp * static_cast<double>(k)));
     for (int i = 0; i < 4; ++i) {
       std::complex<double> sum = 0.0;
       for (int j = 0; j < 4; ++j) sum += H(i, j) * input_[j][k];
-      F[i][k] = sum;
+      F[i][k] = weight * sum;
     }
   }
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<double> samples(n_);
-  const int p = options_.oversampling;
+  ws.samples.resize(coarse);
   for (int i = 0; i < 4; ++i) {
-    fft.inv(samples.data(), F[i].data(), static_cast<Eigen::Index>(n_));
+    ws.fft.inv(
+        ws.samples.data(), F[i].data(), static_cast<Eigen::Index>(coarse));
     (*dynamic)[i].resize(options_.samples);
     for (std::size_t m = 0; m < options_.samples; ++m)
-      (*dynamic)[i][m] = samples[first_ + m * p];
+      (*dynamic)[i][m] = ws.samples[start + m * stride];
   }
 }
 

@@ -28,6 +28,7 @@
 #include <functional>
 #include <limits>
 #include <string>
+#include <unsupported/Eigen/FFT>
 #include <vector>
 
 #include "railid/coupled/characteristic.h"
@@ -92,6 +93,14 @@ struct SynthesizedRecord {
   int frf_evaluations = 0;   ///< exact evaluations of H
 };
 
+/// FFT plans and buffers reused across RecordWindow::Apply calls (kissfft
+/// recomputes its twiddles for every new plan). One per thread.
+struct SynthesisWorkspace {
+  Eigen::FFT<double> fft;                                     ///< plans by size
+  std::array<std::vector<std::complex<double>>, 4> spectrum;  ///< F_i[k]
+  std::vector<double> samples;  ///< inverse output
+};
+
 /// The FFT window of a synthesis: the wheel inputs r_j(t) over lead-in,
 /// record and lead-out, transformed once, so that records for many transfer
 /// matrices H (identification) cost one inverse FFT per wheel each.
@@ -111,9 +120,12 @@ class RecordWindow {
   double taper(std::size_t k) const;      ///< anti-aliasing weight of bin k
   /// Record samples of sum_j h_ij * r_j for the transfer `transfer(k, &H)`
   /// at every active bin k (4 x 4, any linear response: H or dH/dtheta).
+  /// The response is band-limited below f_s/2, so the inverse transform runs
+  /// at the record rate (n/p points) whatever the input oversampling p.
   void Apply(
       const std::function<void(std::size_t, Eigen::Matrix4cd*)>& transfer,
-      std::array<std::vector<double>, 4>* dynamic) const;
+      std::array<std::vector<double>, 4>* dynamic,
+      SynthesisWorkspace* workspace = nullptr) const;
 
  private:
   SynthesisOptions options_;
