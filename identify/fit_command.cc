@@ -33,6 +33,7 @@ struct Options {
   std::string algorithm = "direct_l";
   int evaluations = 400;
   uint64_t seed = 1;
+  double sleeper_spacing = 0.6;
   std::vector<std::string> bounds;
   std::vector<std::string> start;
   std::string out_path;
@@ -119,6 +120,13 @@ void Run(const Options& a) {
     throw InputError("", "--evaluations", "expected 1..1e6 evaluations");
   o.global_evaluations = a.evaluations;
   o.seed = a.seed;
+  if (!(a.sleeper_spacing >= 0.0) || !std::isfinite(a.sleeper_spacing)) {
+    throw InputError("",
+                     "--sleeper-spacing",
+                     std::to_string(a.sleeper_spacing) +
+                         " m: expected a spacing >= 0 m (0: no line test)");
+  }
+  o.model_check.sleeper_spacing = a.sleeper_spacing;
   for (const std::string& b : a.bounds) o.bounds.push_back(ParseBound(b));
   const bool progress = !a.quiet && (a.verbose || ::isatty(2));
   if (progress) {
@@ -173,6 +181,11 @@ void Run(const Options& a) {
                           s.identifiability_notes[m])
                              .c_str());
     }
+    std::fprintf(stderr,
+                 "identify fit: model check: %s\n",
+                 s.model_check.verdict.c_str());
+    for (const std::string& note : s.model_check.notes)
+      std::fprintf(stderr, "  %s\n", note.c_str());
   }
   if (!a.plot_dir.empty()) {
     const std::string result_path = a.plot_dir + "/fit.json";
@@ -238,6 +251,11 @@ void AddFitCommand(CLI::App& app) {
          a->start,
          "Initial values NAME=VALUE[,...] (default: the dataset's params)")
       ->delimiter(',');
+  cmd->add_option("--sleeper-spacing",
+                  a->sleeper_spacing,
+                  "Sleeper spacing a of the residual's line test at n v / a "
+                  "[m]; 0: no line test")
+      ->capture_default_str();
   cmd->add_option("--out", a->out_path, "Write the result to FILE (atomically)")
       ->type_name("FILE");
   cmd->add_option("--plot", a->plot_dir, "Write fit.json and PNG plots to DIR")

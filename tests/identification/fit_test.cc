@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Identification acceptance on synthetic records of the exact engine:
 // recovery from far starting points (local) and from bounds only (global),
-// calibrated errors with noise, identifiability and bad input.
+// calibrated errors with noise, a wrong local minimum that the global search
+// avoids, identifiability and bad input.
 #include "railid/identification/fit.h"
 
 #include <gmock/gmock.h>
@@ -10,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "railid/identification/fit_json.h"
 #include "railid/io/params_json.h"
 #include "railid/response/simulate.h"
 #include "testing/cli_runner.h"
@@ -20,6 +22,7 @@ namespace railid {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::StartsWith;
 
 constexpr double kRecoveryTolerance = 1e-6;  // relative (issue, item 1)
 
@@ -101,6 +104,12 @@ TEST(Fit, NoisyEstimatesLieWithinThreeStandardErrors) {
     EXPECT_LT(r.ci95[m][0], r.estimate[m]);
     EXPECT_GT(r.ci95[m][1], r.estimate[m]);
   }
+  // The record was made by the model being fitted: its residual is the
+  // noise, and the result says so.
+  EXPECT_FALSE(r.model_check.mismatch) << r.model_check.verdict;
+  const auto json = FitSummaryToJson(r, d);
+  EXPECT_EQ(json["model_check"]["verdict"], "consistent with noise");
+  EXPECT_EQ(json["model_check"]["wheel_correlation"]["pairs"].size(), 6u);
 }
 
 TEST(Fit, ContactDampingIsNotIdentifiableBelow100Hz) {
@@ -115,6 +124,59 @@ TEST(Fit, ContactDampingIsNotIdentifiableBelow100Hz) {
   EXPECT_FALSE(r.identifiable[3]) << r.identifiability_notes[3];
   EXPECT_FALSE(r.identifiability_notes[3].empty());
   EXPECT_TRUE(r.identifiable[0]) << "s is informed by the P2 band";
+}
+
+// Acceptance item 3 (docs/identification.md, "Validation"): from s x 10,
+// sH / 10 the local method (band-power stage, then the record residual)
+// converges to the rigid-track minimum, where the wheelset on a soft contact
+// spring, f = sqrt((sH + s1) / m1) / 2 pi (rigid rail: single-degree-of-
+// freedom oscillator; the bogie, at 7 Hz, is an inertial base at 44 Hz),
+// stands in for the true wheelset-on-track P2 modes; the global search finds
+// the truth. First 2 s of the bundled noise-free record (the synthesis is
+// exact per sample, so a shorter record is the same measurement).
+constexpr int kTwoSeconds = 4096;  // samples at 2048 Hz
+// The wrong minimum lies far out: s more than this factor above the truth.
+constexpr double kWrongStiffnessFactor = 100.0;
+// Its cost exceeds the truth's by far more than round-off (the noise-free
+// record is stored to 1 mN: truth cost ~1e-2 N^2; the wrong one misses the
+// P1 band entirely, ~1e11 N^2).
+constexpr double kWrongCostRatio = 1e6;
+// Certified wheelset-on-track (P2) modes of this vehicle and track:
+// 43.74 and 45.32 Hz (docs/model.md, spectrum of the coupled system).
+constexpr double kP2LowHz = 43.74;
+constexpr double kP2HighHz = 45.32;
+// The rigid-rail oscillator ignores the rail's residual compliance and the
+// bogie's motion: allow this relative margin around the P2 pair.
+constexpr double kP2Margin = 0.05;
+
+TEST(Fit, LocalFallsIntoTheRigidTrackMinimumGlobalFindsTheTruth) {
+  Dataset d = Bundled();
+  for (std::vector<double>& channel : d.record.contact_force)
+    channel.resize(kTwoSeconds);
+  const std::array<double, 4> truth = TruthValues();
+  d.params.track.s = 10.0 * truth[0];
+  d.params.contact.sH = truth[2] / 10.0;
+  FitOptions o;
+  o.method = FitMethod::kLocal;
+  const FitSummary local = Fit(d, o);
+  ASSERT_EQ(local.free[0].name, "s");
+  EXPECT_THAT(local.termination, StartsWith("CONVERGENCE"));
+  EXPECT_GT(local.estimate[0], kWrongStiffnessFactor * truth[0]);
+  const Parameters<double> p = Truth();
+  const double f_wheelset =
+      std::sqrt((local.estimate[2] + p.vehicle.s[0]) / p.vehicle.m[0]) /
+      (2.0 * M_PI);
+  EXPECT_GT(f_wheelset, (1.0 - kP2Margin) * kP2LowHz);
+  EXPECT_LT(f_wheelset, (1.0 + kP2Margin) * kP2HighHz);
+
+  o.method = FitMethod::kGlobal;  // the built-in box, as --bounds in docs
+  o.bounds = {{"s", {1e6, 1e10}},
+              {"k", {1e2, 1e7}},
+              {"sH", {1e8, 1e11}},
+              {"kH", {0.0, 1e6}}};
+  const FitSummary global = Fit(d, o);
+  ExpectRecovered(global, kRecoveryTolerance);
+  EXPECT_GT(local.cost, kWrongCostRatio * global.cost);
 }
 
 TEST(FitCommand, BadDatasetsExitTwoWithoutOutput) {

@@ -77,5 +77,77 @@ TEST(RecordResidual, JacobianMatchesCentralDifferences) {
   }
 }
 
+// RecordResidual::Evaluate as the one-block ceres::CostFunction that Fit
+// solves, so that ceres::GradientChecker can probe it.
+class ResidualCost : public ceres::CostFunction {
+ public:
+  ResidualCost(const RecordResidual* residual, ResidualKind kind)
+      : residual_(residual), kind_(kind) {
+    set_num_residuals(residual->num_residuals(kind));
+    mutable_parameter_block_sizes()->push_back(residual->num_parameters());
+  }
+  bool Evaluate(double const* const* parameters,
+                double* residuals,
+                double** jacobians) const override {
+    return residual_->Evaluate(
+        parameters[0], residuals, jacobians ? jacobians[0] : nullptr, kind_);
+  }
+
+ private:
+  const RecordResidual* residual_;
+  ResidualKind kind_;
+};
+
+// GradientChecker compares every Jacobian entry with Ridders' extrapolated
+// central differences, relative to the larger of the two. The Jet
+// derivatives are exact up to round-off; the difference quotients carry
+// ~|e| eps / h ~ 1e-8 absolute (|e| ~ 1e4 N, first step h = 1e-4 of u), which
+// is 2e-6 of the smallest entries that GradientChecker sees (~1e-3, kH column
+// of the record residual, bins where d e / d kH nearly vanishes).
+constexpr double kGradientRelativePrecision = 1e-5;
+// Every entry against the largest of its column: the exactness itself.
+constexpr double kGradientColumnPrecision = 1e-8;
+// First Ridders step, relative to u.
+constexpr double kRiddersInitialStep = 1e-4;
+
+TEST(RecordResidual, GradientCheckerAcceptsTheJacobian) {
+  const Dataset d = ShortDataset(1.0);
+  const std::vector<FreeParameter> free = DefaultFree(d);
+  const RecordResidual residual(d, free, {});
+  // Away from the truth (non-zero residuals), inside the box.
+  const std::vector<double> u = {0.45, 0.5, 0.42, 0.6};
+  const double* parameters[] = {u.data()};
+  for (const ResidualKind kind :
+       {ResidualKind::kRecord, ResidualKind::kBandPower}) {
+    SCOPED_TRACE(kind == ResidualKind::kRecord ? "record" : "band power");
+    const ResidualCost cost(&residual, kind);
+    ceres::NumericDiffOptions numeric;
+    // Ridders starts from 1e-2 of u by default: over such a step (4 % in s)
+    // the bins near the P2 peak turn through a large phase, and the
+    // extrapolation does not recover; 1e-4 of u keeps the first step in the
+    // smooth range and halves it from there.
+    numeric.ridders_relative_initial_step_size = kRiddersInitialStep;
+    const std::vector<const ceres::Manifold*> euclidean(1, nullptr);
+    const ceres::GradientChecker checker(&cost, &euclidean, numeric);
+    ceres::GradientChecker::ProbeResults results;
+    const bool ok =
+        checker.Probe(parameters, kGradientRelativePrecision, &results);
+    ASSERT_TRUE(results.return_value) << results.error_log;
+    const Eigen::MatrixXd& J = results.local_jacobians[0];
+    const Eigen::MatrixXd& numeric_J = results.local_numeric_jacobians[0];
+    ASSERT_EQ(J.rows(), residual.num_residuals(kind));
+    ASSERT_EQ(J.cols(), residual.num_parameters());
+    for (int c = 0; c < J.cols(); ++c) {
+      const double scale = numeric_J.col(c).cwiseAbs().maxCoeff();
+      ASSERT_GT(scale, 0.0) << free[c].name;
+      EXPECT_LT((J.col(c) - numeric_J.col(c)).cwiseAbs().maxCoeff(),
+                kGradientColumnPrecision * scale)
+          << free[c].name;
+    }
+    EXPECT_TRUE(ok) << "worst relative error "
+                    << results.maximum_relative_error;
+  }
+}
+
 }  // namespace
 }  // namespace railid

@@ -419,6 +419,9 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
     }
   }
   out.loss = ToString(options.loss);
+  out.model_check = DiagnoseFit(residual, u, options.model_check);
+  for (const std::string& note : out.model_check.notes)
+    out.notes.push_back("model check: " + note);
   out.evaluations = evaluations;
   out.params = residual.ParametersAt(u.data());
 

@@ -17,6 +17,7 @@
 
 #include "railid/identification/free_parameters.h"
 #include "railid/identification/record_residual.h"
+#include "railid/identification/residual_diagnostics.h"
 #include "railid/io/dataset_json.h"
 
 namespace railid {
@@ -48,6 +49,8 @@ struct FitOptions {
   /// not identifiable from the record [-].
   double identifiable_relative_error = 0.5;
   ResidualOptions residual;  ///< node grid and oversampling of the model
+  /// Tests of the residual at the estimate for model mismatch.
+  ResidualDiagnosticsOptions model_check;
   /// Called with one line per iteration / global stage (may be empty).
   std::function<void(const std::string&)> progress;
 };
@@ -76,8 +79,10 @@ struct FitSummary {
   double global_cost = 0.0;
   std::array<double, 4> nrmse_time{};  ///< rms(F - F_model) / rms(F - mean)
   std::array<double, 2> band_hz{};
-  double lead_in = 0.0;              ///< [s]
-  std::vector<std::string> notes;    ///< remarks (short lead-in, ...)
+  double lead_in = 0.0;            ///< [s]
+  std::vector<std::string> notes;  ///< remarks (short lead-in, ...)
+  /// Whiteness, sleeper-line and wheel-correlation tests of the residual.
+  ResidualDiagnostics model_check;
   std::vector<double> cost_history;  ///< per Ceres iteration
   std::string loss;
   Parameters<double> params;  ///< the dataset's, estimates substituted

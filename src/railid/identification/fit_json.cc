@@ -14,6 +14,57 @@ nlohmann::ordered_json Number(double x) {
                           : nlohmann::ordered_json();
 }
 
+// Wheels are numbered 1..4 in results, as in the paper.
+nlohmann::ordered_json ModelCheckToJson(const ResidualDiagnostics& d) {
+  using json = nlohmann::ordered_json;
+  json out;
+  out["verdict"] = d.verdict;
+  out["mismatch"] = d.mismatch;
+  out["false_alarm"] = d.false_alarm;
+  out["notes"] = d.notes;
+  const auto four = [](const std::array<double, 4>& x) {
+    return json::array(
+        {Number(x[0]), Number(x[1]), Number(x[2]), Number(x[3])});
+  };
+  out["noise_sigma"] = four(d.noise_sigma);
+  out["residual_sigma"] = four(d.residual_sigma);
+  out["unexplained_fraction"] = four(d.unexplained_fraction);
+  if (d.verdict == "not tested") return out;
+  const BandCheck& b = d.worst_band;
+  out["flatness"] = {{"passed", d.flat},
+                     {"wheel", b.wheel + 1},
+                     {"band_hz", json::array({b.f_lo, b.f_hi})},
+                     {"ratio", Number(b.ratio)},
+                     {"limit", Number(b.threshold)}};
+  json lines = {{"passed", d.no_lines},
+                {"spacing_m", d.sleeper_spacing},
+                {"tests", d.lines.size()}};
+  const LineCheck* strongest = nullptr;
+  for (const LineCheck& l : d.lines) {
+    if (strongest == nullptr ||
+        l.ratio / l.threshold > strongest->ratio / strongest->threshold)
+      strongest = &l;
+  }
+  if (strongest != nullptr) {
+    lines["strongest"] = {{"harmonic", strongest->harmonic},
+                          {"frequency_hz", strongest->frequency_hz},
+                          {"wheel", strongest->wheel + 1},
+                          {"ratio", Number(strongest->ratio)},
+                          {"limit", Number(strongest->threshold)}};
+  }
+  out["sleeper_lines"] = lines;
+  json pairs = json::array();
+  for (const PairCheck& p : d.pairs) {
+    pairs.push_back({{"wheels", json::array({p.wheel_a + 1, p.wheel_b + 1})},
+                     {"rho", Number(p.correlation)},
+                     {"lag_s", p.lag_s}});
+  }
+  out["wheel_correlation"] = {{"passed", d.independent},
+                              {"limit", Number(d.correlation_threshold)},
+                              {"pairs", pairs}};
+  return out;
+}
+
 }  // namespace
 
 nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
@@ -86,6 +137,7 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
                                       s.nrmse_time[3]})},
                         {"band_hz", json::array({s.band_hz[0], s.band_hz[1]})},
                         {"lead_in_s", s.lead_in}};
+  out["model_check"] = ModelCheckToJson(s.model_check);
   out["cost_history"] = s.cost_history;
   out["params"] = ParametersToJson(s.params);
   return out;

@@ -49,6 +49,24 @@ struct ScalarLanes<ceres::Jet<double, N>> {
   }
 };
 
+/// The track receptance G_ij = B(L_i - L_j, w) and the contact h = sH + kH w
+/// at w = i 2 pi f, in T; false where the track roots are not valid.
+template <typename T>
+bool TrackAndContact(const Parameters<T>& p,
+                     const CoupledModel& reference,
+                     double frequency_hz,
+                     std::array<std::array<Complex<T>, 4>, 4>* G,
+                     Complex<T>* h) {
+  const Complex<T> w(T(0.0), T(6.283185307179586 * frequency_hz));
+  const TrackRoots<T> roots = SolveTrackRoots<T>(p.track, p.v, w);
+  if (!roots.valid) return false;
+  std::array<T, 4> L;
+  for (int i = 0; i < 4; ++i) L[i] = T(reference.L[i]);
+  *G = ReceptanceMatrix<T>(roots, L);
+  *h = Complex<T>(p.contact.sH) + w * p.contact.kH;
+  return true;
+}
+
 /// H_ij(f) [N/m] for the parameters p with the vehicle matrices `vehicle`
 /// (AssembleDirectVehicle(p)), contact offsets and block scaling of
 /// `reference` (BuildCoupledModel of any nearby parameter set: the scaling is
@@ -63,14 +81,10 @@ bool ContactForceMatrixT(const Parameters<T>& p,
   constexpr int kN = Lanes::kLanes;
   constexpr int n = kVehicleDofs;
   constexpr int size = kCoupledSize;
-  const double omega = 6.283185307179586 * frequency_hz;
-  const Complex<T> w(T(0.0), T(omega));
-  const TrackRoots<T> roots = SolveTrackRoots<T>(p.track, p.v, w);
-  if (!roots.valid) return false;
-  std::array<T, 4> L;
-  for (int i = 0; i < 4; ++i) L[i] = T(reference.L[i]);
-  const auto G = ReceptanceMatrix<T>(roots, L);
-  const Complex<T> h = Complex<T>(p.contact.sH) + w * p.contact.kH;
+  const Complex<T> w(T(0.0), T(6.283185307179586 * frequency_hz));
+  std::array<std::array<Complex<T>, 4>, 4> G;
+  Complex<T> h;
+  if (!TrackAndContact(p, reference, frequency_hz, &G, &h)) return false;
   const Complex<T> w2 = w * w;
 
   // Scaled block A = diag(R) A_phys diag(C), right-hand side diag(R) h [0; I],
@@ -151,14 +165,9 @@ bool ContactForceMatrixFixedVehicleT(const Parameters<T>& p,
   using Lanes = ScalarLanes<T>;
   constexpr int kN = Lanes::kLanes;
   using Cx = std::complex<double>;
-  const double omega = 6.283185307179586 * frequency_hz;
-  const Complex<T> w(T(0.0), T(omega));
-  const TrackRoots<T> roots = SolveTrackRoots<T>(p.track, p.v, w);
-  if (!roots.valid) return false;
-  std::array<T, 4> L;
-  for (int i = 0; i < 4; ++i) L[i] = T(reference.L[i]);
-  const auto G = ReceptanceMatrix<T>(roots, L);
-  const Complex<T> h = Complex<T>(p.contact.sH) + w * p.contact.kH;
+  std::array<std::array<Complex<T>, 4>, 4> G;
+  Complex<T> h;
+  if (!TrackAndContact(p, reference, frequency_hz, &G, &h)) return false;
   const Complex<T> inverse_h = Complex<T>(T(1.0)) / h;
   Eigen::Matrix4cd X0;
   std::array<Eigen::Matrix4cd, (kN > 0 ? kN : 1)> Xm;
