@@ -16,6 +16,8 @@
 #include "simulate_command.h"
 #include "spectrum_commands.h"
 #include "static_command.h"
+#include "sweep_command.h"
+#include "tune_command.h"
 
 namespace {
 
@@ -48,6 +50,8 @@ int main(int argc, char** argv) {
     railid::cli::AddSimulateCommand(app);
     railid::cli::AddFitCommand(app);
     railid::cli::AddImportCommand(app);
+    railid::cli::AddTuneCommand(app);
+    railid::cli::AddSweepCommand(app);
     try {
       app.parse(argc, argv);  // runs the chosen subcommand's callback
     } catch (const CLI::ParseError& e) {

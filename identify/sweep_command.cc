@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: MIT
+#include "sweep_command.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "output.h"
+#include "railid/core/error.h"
+#include "railid/design/design_json.h"
+#include "railid/design/sweep.h"
+#include "railid/io/study_json.h"
+#include "tune_command.h"
+
+namespace railid::cli {
+namespace {
+
+struct Options {
+  std::string study_path;
+  std::vector<std::string> grid;
+  int threads = 1;
+  std::string out_path;
+  std::string plot_dir;
+  bool verbose = false;
+  bool quiet = false;
+};
+
+// "primary_k=20" -> {"primary_k", 20}.
+SweepAxis ParseAxis(const std::string& text) {
+  const std::size_t eq = text.find('=');
+  SweepAxis axis;
+  try {
+    std::size_t used = 0;
+    if (eq == std::string::npos || eq == 0) throw std::invalid_argument("");
+    const std::string n = text.substr(eq + 1);
+    axis.points = std::stoi(n, &used);
+    if (used != n.size()) throw std::invalid_argument("");
+  } catch (const std::logic_error&) {
+    throw InputError(
+        "",
+        "--grid",
+        "\"" + text + "\": expected VARIABLE=POINTS, e.g. primary_k=20");
+  }
+  axis.variable = text.substr(0, eq);
+  return axis;
+}
+
+void Run(const Options& o) {
+  CheckOutputPath(o.out_path, {o.study_path});
+  if (o.threads < 1 || o.threads > 256)
+    throw InputError(
+        "", "-j", std::to_string(o.threads) + ": expected 1..256 threads");
+  SweepOptions options;
+  for (const std::string& g : o.grid) options.axes.push_back(ParseAxis(g));
+  options.threads = o.threads;
+  const Study study = LoadStudyFile(o.study_path);
+  const bool tty = ::isatty(2);
+  if (!o.quiet && (tty || o.verbose)) {
+    options.progress = [tty](int done, int total) {
+      if (tty) {
+        std::fprintf(stderr, "\ridentify sweep: %d/%d points", done, total);
+      } else if (done % 50 == 0 || done == total) {
+        std::fprintf(stderr, "identify sweep: %d/%d points\n", done, total);
+      }
+    };
+  }
+  const SweepSummary s = Sweep(study, options);
+  if (options.progress && tty) std::fprintf(stderr, "\n");
+  const std::string text = SweepSummaryToJson(study, s).dump(1) + "\n";
+  WriteResult(text, o.out_path);
+  if (!o.quiet) {
+    std::fprintf(stderr,
+                 "identify sweep: %s: %zu points (%d not usable) in %.2f s "
+                 "on %d threads\n",
+                 o.study_path.c_str(),
+                 s.points.size(),
+                 s.failed_points,
+                 s.time_s,
+                 o.threads);
+    if (s.best_index >= 0) {
+      const CandidateEvaluation& b = s.points[s.best_index];
+      std::fprintf(stderr, "  best grid point:");
+      for (std::size_t i = 0; i < study.variables.size(); ++i)
+        std::fprintf(
+            stderr, " %s = %.6g", study.variables[i].name.c_str(), b.x[i]);
+      std::fprintf(stderr,
+                   "; objective %.6g%s\n",
+                   b.objective,
+                   b.feasible ? "" : " (NOT feasible)");
+    }
+  }
+  if (!o.plot_dir.empty()) {
+    PlotStudyResult(o.plot_dir, "sweep", text);
+    if (!o.quiet)
+      std::fprintf(stderr, "identify sweep: plots in %s\n", o.plot_dir.c_str());
+  }
+}
+
+}  // namespace
+
+void AddSweepCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "sweep",
+      "Every quantity of a design study on a grid of its variables "
+      "(railid-study/1 in, railid-sweep/1 out)");
+  cmd->add_option("study", o->study_path, "Study file (JSON)")
+      ->required()
+      ->type_name("STUDY");
+  cmd->add_option("--grid",
+                  o->grid,
+                  "One or two axes VARIABLE=POINTS, e.g. primary_k=20 "
+                  "secondary_k=20")
+      ->required()
+      ->expected(1, 2);
+  cmd->add_option("-j,--threads", o->threads, "Worker threads (default 1)");
+  cmd->add_option("--out", o->out_path, "Write the result to FILE (atomically)")
+      ->type_name("FILE");
+  cmd->add_option("--plot",
+                  o->plot_dir,
+                  "Write sweep.json and contour maps (PNG) to DIR")
+      ->type_name("DIR");
+  cmd->add_flag("-v,--verbose", o->verbose, "Progress lines on stderr");
+  cmd->add_flag("-q,--quiet", o->quiet, "Nothing on stderr but errors");
+  cmd->callback([o]() { Run(*o); });
+}
+
+}  // namespace railid::cli

@@ -1,0 +1,149 @@
+// SPDX-License-Identifier: MIT
+#include "tune_command.h"
+
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "output.h"
+#include "railid/core/check.h"
+#include "railid/core/error.h"
+#include "railid/design/design_json.h"
+#include "railid/design/tune.h"
+#include "railid/io/atomic_file.h"
+#include "railid/io/study_json.h"
+
+namespace railid::cli {
+namespace {
+
+struct Options {
+  std::string study_path;
+  std::string out_path;
+  std::string plot_dir;
+  bool verbose = false;
+  bool quiet = false;
+};
+
+void PrintEvaluation(const char* label,
+                     const Study& study,
+                     const CandidateEvaluation& e) {
+  std::fprintf(stderr,
+               "  %s: objective %.6g%s%s\n",
+               label,
+               e.objective,
+               e.feasible ? ", feasible" : ", NOT feasible",
+               e.ok ? "" : (" (" + e.message + ")").c_str());
+  for (std::size_t c = 0; c < study.constraints.size(); ++c) {
+    std::fprintf(stderr,
+                 "    %-28s %.6g (violation %.3g)\n",
+                 e.constraints[c].name.c_str(),
+                 e.constraints[c].value,
+                 e.violation[c]);
+  }
+}
+
+void Run(const Options& o) {
+  CheckOutputPath(o.out_path, {o.study_path});
+  const Study study = LoadStudyFile(o.study_path);
+  const bool tty = ::isatty(2);
+  TuneOptions options;
+  if (!o.quiet && (tty || o.verbose)) {
+    options.progress = [tty](int done, int total, double best, bool ok) {
+      if (tty) {
+        std::fprintf(stderr,
+                     "\ridentify tune: %d/%d evaluations, best %.6g%s",
+                     done,
+                     total,
+                     best,
+                     ok ? "" : " (infeasible)");
+      } else if (done % 100 == 0) {
+        std::fprintf(stderr,
+                     "identify tune: %d/%d evaluations, best %.6g%s\n",
+                     done,
+                     total,
+                     best,
+                     ok ? "" : " (infeasible)");
+      }
+    };
+  }
+  const TuneSummary s = Tune(study, options);
+  if (options.progress && tty) std::fprintf(stderr, "\n");
+  const std::string text = TuneSummaryToJson(study, s).dump(1) + "\n";
+  WriteResult(text, o.out_path);
+  if (!o.quiet) {
+    std::fprintf(stderr,
+                 "identify tune: %s: %d evaluations (%d not usable) in %.2f "
+                 "s; %s\n",
+                 o.study_path.c_str(),
+                 s.evaluations,
+                 s.failed_evaluations,
+                 s.time_s,
+                 s.termination.c_str());
+    for (std::size_t i = 0; i < study.variables.size(); ++i) {
+      std::fprintf(stderr,
+                   "  %-16s %.6g -> %.6g %s\n",
+                   study.variables[i].name.c_str(),
+                   s.start[i],
+                   s.optimum[i],
+                   study.variables[i].unit.c_str());
+    }
+    PrintEvaluation("before", study, s.before);
+    PrintEvaluation("after ", study, s.after);
+  }
+  if (!o.plot_dir.empty()) {
+    PlotStudyResult(o.plot_dir, "tune", text);
+    if (!o.quiet)
+      std::fprintf(stderr, "identify tune: plots in %s\n", o.plot_dir.c_str());
+  }
+  if (s.stopped_by_error) {
+    throw InternalError("the search stopped on an evaluation error: " +
+                        s.termination + " (the result so far was written)");
+  }
+}
+
+}  // namespace
+
+void PlotStudyResult(const std::string& plot_dir,
+                     const std::string& name,
+                     const std::string& result_text) {
+  std::filesystem::create_directories(plot_dir);
+  const std::string result_path = plot_dir + "/" + name + ".json";
+  WriteFileAtomically(result_path, result_text);
+  const std::string command = std::string("/usr/bin/python3 ") +
+                              RAILID_TOOLS_DIR + "/plot_study.py '" +
+                              result_path + "' --out '" + plot_dir + "'";
+  if (std::system(command.c_str()) != 0) {
+    throw InputError("",
+                     "--plot",
+                     "tools/plot_study.py failed to draw into " + plot_dir +
+                         " (matplotlib from /usr/bin/python3 is needed)");
+  }
+}
+
+void AddTuneCommand(CLI::App& app) {
+  auto o = std::make_shared<Options>();
+  CLI::App* cmd = app.add_subcommand(
+      "tune",
+      "Optimise suspension parameters of a design study with NLopt "
+      "(railid-study/1 in, railid-tune/1 out)");
+  cmd->add_option("study", o->study_path, "Study file (JSON)")
+      ->required()
+      ->type_name("STUDY");
+  cmd->add_option("--out", o->out_path, "Write the result to FILE (atomically)")
+      ->type_name("FILE");
+  cmd->add_option("--plot",
+                  o->plot_dir,
+                  "Write tune.json and PNG plots (convergence) to DIR")
+      ->type_name("DIR");
+  cmd->add_flag("-v,--verbose", o->verbose, "Progress lines on stderr");
+  cmd->add_flag("-q,--quiet", o->quiet, "Nothing on stderr but errors");
+  cmd->callback([o]() { Run(*o); });
+}
+
+}  // namespace railid::cli

@@ -1,0 +1,495 @@
+// SPDX-License-Identifier: MIT
+// The railid-study/1 loader (docs/study-format.md).
+// GCC 12 raises false -Warray-bounds inside nlohmann::json's parser when
+// JSON_DIAGNOSTICS is on (the corner check parses a written parameter set).
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#include "railid/io/study_json.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
+#include <sstream>
+
+#include "railid/core/error.h"
+#include "railid/design/tune.h"
+#include "railid/io/json_input.h"
+#include "railid/io/params_json.h"
+
+namespace railid {
+namespace {
+
+using nlohmann::json;
+
+const char* const kModeNames[] = {"carbody_bounce",
+                                  "carbody_pitch",
+                                  "bogie_bounce",
+                                  "bogie_pitch",
+                                  "wheelset_bounce"};
+
+std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
+
+std::string Format(double x) {
+  std::ostringstream out;
+  out << x;
+  return out.str();
+}
+
+std::vector<std::string> QuantityNames() {
+  std::vector<std::string> names = {"min_damping_ratio",
+                                    "critical_speed",
+                                    "wheel_force_rms",
+                                    "wheel_force_max_rms",
+                                    "carbody_acceleration_rms",
+                                    "static_suspension_deflection"};
+  for (const char* m : kModeNames) names.push_back(std::string(m) + "_hz");
+  return names;
+}
+
+std::string ReadString(const json& j,
+                       const JsonPath& at,
+                       const std::string& expected) {
+  if (!j.is_string())
+    at.Fail(DescribeJsonValue(j) + " is not a string: expected " + expected);
+  return j.get<std::string>();
+}
+
+// One of `choices`, with "did you mean".
+std::string ReadChoice(const json& j,
+                       const JsonPath& at,
+                       const std::vector<std::string>& choices,
+                       const std::string& what) {
+  const std::string s = ReadString(j, at, what);
+  if (std::find(choices.begin(), choices.end(), s) != choices.end()) return s;
+  std::string list;
+  for (const std::string& c : choices) list += (list.empty() ? "" : ", ") + c;
+  const std::string close = ClosestName(s, choices);
+  at.Fail(Quoted(s) + " is not a known " + what +
+          (close.empty() ? "" : " (did you mean " + Quoted(close) + "?)") +
+          "; expected one of " + list);
+}
+
+// [lo, hi] with lo < hi, both satisfying spec.
+std::array<double, 2> ReadRange(const json& j,
+                                const JsonPath& at,
+                                const NumberSpec& spec) {
+  if (!j.is_array() || j.size() != 2)
+    at.Fail(DescribeJsonValue(j) + " is not a [lower, upper] pair: expected " +
+            "two numbers in " + (spec.unit.empty() ? "-" : spec.unit));
+  const std::array<double, 2> r = {ReadNumber(j[0], at.Child(0), spec),
+                                   ReadNumber(j[1], at.Child(1), spec)};
+  if (!(r[0] < r[1]))
+    at.Fail("lower " + Format(r[0]) + " is not below upper " + Format(r[1]) +
+            (spec.unit.empty() ? "" : " " + spec.unit));
+  return r;
+}
+
+int ReadInteger(const json& j,
+                const JsonPath& at,
+                int lo,
+                int hi,
+                const std::string& what) {
+  if (!j.is_number() || !std::isfinite(j.get<double>()) ||
+      j.get<double>() != std::floor(j.get<double>()) || j.get<double>() < lo ||
+      j.get<double>() > hi)
+    at.Fail(DescribeJsonValue(j) + " is not a valid " + what +
+            ": expected an integer in " + std::to_string(lo) + ".." +
+            std::to_string(hi));
+  return static_cast<int>(j.get<double>());
+}
+
+// The keys a quantity of `kind` may carry besides the caller's own.
+std::vector<KeySpec> QuantityKeys(QuantityKind kind) {
+  std::vector<KeySpec> keys;
+  const auto opt = [&keys](const char* name) {
+    keys.emplace_back(name, false);
+  };
+  switch (kind) {
+    case QuantityKind::kMinDampingRatio:
+    case QuantityKind::kModalFrequency:
+      opt("band_hz");
+      opt("speed");
+      break;
+    case QuantityKind::kCriticalSpeed:
+      keys.emplace_back("speed_range", true, "[v_min, v_max] in m/s");
+      opt("steps");
+      opt("band_hz");
+      break;
+    case QuantityKind::kWheelForceRms:
+    case QuantityKind::kWheelForceMaxRms:
+    case QuantityKind::kCarbodyAccelerationRms:
+      opt("band_hz");
+      opt("speed");
+      keys.emplace_back(
+          "irregularity", true, "{\"spectrum\": \"german_low\", ...}");
+      opt("points");
+      if (kind == QuantityKind::kCarbodyAccelerationRms) {
+        opt("position");
+        opt("weighting");
+      }
+      break;
+    case QuantityKind::kStaticSuspensionDeflection:
+      opt("stage");
+      break;
+  }
+  return keys;
+}
+
+void ReadIrregularity(const json& j, const JsonPath& at, QuantitySpec* q) {
+  ReadObjectKeys(j,
+                 at,
+                 "the irregularity",
+                 {{"spectrum", true, "a spectrum name, e.g. german_low"},
+                  {"wavelength_m", false},
+                  {"scale", false}});
+  std::vector<std::string> names;
+  for (IrregularitySpectrum s : AllIrregularitySpectra())
+    names.push_back(ToString(s));
+  const std::string name =
+      ReadChoice(j["spectrum"], at.Child("spectrum"), names, "spectrum");
+  IrregularitySpectrumFromString(name, &q->spectrum);
+  DefaultWavelengthBand(q->spectrum, &q->wavelength_min, &q->wavelength_max);
+  if (j.contains("wavelength_m")) {
+    const auto r = ReadRange(j["wavelength_m"],
+                             at.Child("wavelength_m"),
+                             {"wavelength", "m", NumberSign::kPositive});
+    q->wavelength_min = r[0];
+    q->wavelength_max = r[1];
+  }
+  q->psd_scale = ReadOptionalNumberMember(
+      j, "scale", at, {"PSD scale factor", "", NumberSign::kPositive}, 1.0);
+}
+
+// A quantity named by j[name_key] with its options in the same object
+// (`own` lists the caller's keys: "weight", "min", ...).
+QuantitySpec ReadQuantity(const json& j,
+                          const JsonPath& at,
+                          const std::string& name_key,
+                          const std::vector<KeySpec>& own) {
+  if (!j.is_object())
+    at.Fail(DescribeJsonValue(j) + " is not an object: expected a quantity");
+  if (!j.contains(name_key))
+    at.Fail("missing key " + Quoted(name_key) + " (the quantity)");
+  QuantitySpec q;
+  const JsonPath name_at = at.Child(name_key);
+  q.name = ReadChoice(j[name_key], name_at, QuantityNames(), "quantity");
+  static const std::pair<const char*, QuantityKind> kFixed[] = {
+      {"min_damping_ratio", QuantityKind::kMinDampingRatio},
+      {"critical_speed", QuantityKind::kCriticalSpeed},
+      {"wheel_force_rms", QuantityKind::kWheelForceRms},
+      {"wheel_force_max_rms", QuantityKind::kWheelForceMaxRms},
+      {"carbody_acceleration_rms", QuantityKind::kCarbodyAccelerationRms},
+      {"static_suspension_deflection",
+       QuantityKind::kStaticSuspensionDeflection}};
+  q.kind = QuantityKind::kModalFrequency;
+  for (const auto& [name, kind] : kFixed) {
+    if (q.name == name) q.kind = kind;
+  }
+  if (q.kind == QuantityKind::kModalFrequency)
+    q.mode_name = q.name.substr(0, q.name.size() - 3);
+  std::vector<KeySpec> keys = own;
+  keys.emplace_back(name_key, true);
+  for (const KeySpec& k : QuantityKeys(q.kind)) keys.push_back(k);
+  ReadObjectKeys(j, at, "the " + q.name + " quantity", keys);
+  if (j.contains("band_hz")) {
+    q.band_hz = ReadRange(j["band_hz"],
+                          at.Child("band_hz"),
+                          {"frequency", "Hz", NumberSign::kNonNegative});
+    if (q.band_hz[1] > 1e5)
+      at.Child("band_hz").Fail("upper " + Format(q.band_hz[1]) +
+                               " Hz is out of range: expected at most 1e5 Hz");
+  }
+  if (j.contains("speed")) {
+    q.speed = ReadNumberMember(
+        j, "speed", at, {"speed", "m/s", NumberSign::kPositive});
+  }
+  if (j.contains("speed_range")) {
+    const auto r = ReadRange(j["speed_range"],
+                             at.Child("speed_range"),
+                             {"speed", "m/s", NumberSign::kNonNegative});
+    q.v_min = r[0];
+    q.v_max = r[1];
+  }
+  if (j.contains("steps"))
+    q.steps = ReadInteger(
+        j["steps"], at.Child("steps"), 2, 10000, "number of speeds");
+  if (j.contains("irregularity"))
+    ReadIrregularity(j["irregularity"], at.Child("irregularity"), &q);
+  if (j.contains("points"))
+    q.points = ReadInteger(j["points"],
+                           at.Child("points"),
+                           3,
+                           1000001,
+                           "number of quadrature points");
+  if (j.contains("position")) {
+    const std::string p = ReadChoice(j["position"],
+                                     at.Child("position"),
+                                     {"centre", "bogie1", "bogie2", "max"},
+                                     "carbody position");
+    q.position = p == "centre"   ? CarbodyPosition::kCentre
+                 : p == "bogie1" ? CarbodyPosition::kBogie1
+                 : p == "bogie2" ? CarbodyPosition::kBogie2
+                                 : CarbodyPosition::kMax;
+  }
+  if (j.contains("weighting")) {
+    q.wb_weighting = ReadChoice(j["weighting"],
+                                at.Child("weighting"),
+                                {"none", "Wb"},
+                                "weighting") == "Wb";
+  }
+  if (j.contains("stage")) {
+    const std::string s = ReadChoice(j["stage"],
+                                     at.Child("stage"),
+                                     {"primary", "secondary", "total"},
+                                     "suspension stage");
+    q.stage = s == "primary"     ? SuspensionStage::kPrimary
+              : s == "secondary" ? SuspensionStage::kSecondary
+                                 : SuspensionStage::kTotal;
+  }
+  return q;
+}
+
+DesignVariable ReadVariable(const std::string& name,
+                            const json& j,
+                            const JsonPath& at,
+                            const Parameters<double>& p,
+                            std::set<int>* used) {
+  ReadObjectKeys(j,
+                 at,
+                 "the variable " + Quoted(name),
+                 {{"set", true, "paper parameter names, e.g. [\"k5\", \"k6\"]"},
+                  {"bounds", true, "[lower, upper] in the parameters' unit"},
+                  {"scale", false},
+                  {"start", false}});
+  DesignVariable v;
+  v.name = name;
+  const JsonPath set_at = at.Child("set");
+  if (!j["set"].is_array() || j["set"].empty())
+    set_at.Fail(DescribeJsonValue(j["set"]) +
+                " is not a list of parameter names: expected e.g. [\"k5\"]");
+  std::vector<std::string> names;
+  for (const auto& info : ParameterTable()) names.push_back(info.name);
+  names.pop_back();  // "v": speeds come from "speeds"
+  bool positive = false;
+  for (std::size_t i = 0; i < j["set"].size(); ++i) {
+    const std::string n =
+        ReadChoice(j["set"][i], set_at.Child(i), names, "paper parameter");
+    const int index = ParameterIndex(n);
+    if (!used->insert(index).second)
+      set_at.Child(i).Fail(Quoted(n) + " belongs to more than one variable");
+    const ParameterInfo& info = ParameterTable()[index];
+    if (!v.parameters.empty() && info.unit != v.unit)
+      set_at.Child(i).Fail(Quoted(n) + " is in " + info.unit +
+                           ", the set's first parameter in " + v.unit);
+    v.unit = info.unit;
+    positive = positive || info.constraint == ParameterInfo::kPositive;
+    v.parameters.push_back(index);
+  }
+  const NumberSign sign =
+      positive ? NumberSign::kPositive : NumberSign::kNonNegative;
+  v.bounds = ReadRange(
+      j["bounds"], at.Child("bounds"), {"bound of " + name, v.unit, sign});
+  if (j.contains("scale")) {
+    v.log_scale =
+        ReadChoice(j["scale"], at.Child("scale"), {"linear", "log"}, "scale") ==
+        "log";
+    if (v.log_scale && !(v.bounds[0] > 0.0))
+      at.Child("bounds").Fail("a log scale needs a positive lower bound, not " +
+                              Format(v.bounds[0]) + " " + v.unit);
+  }
+  Parameters<double> base = p;
+  v.start = std::clamp(
+      ParameterByIndex(base, v.parameters[0]), v.bounds[0], v.bounds[1]);
+  if (j.contains("start")) {
+    v.start = ReadNumberMember(
+        j, "start", at, {"start of " + name, v.unit, NumberSign::kAny});
+    if (v.start < v.bounds[0] || v.start > v.bounds[1])
+      at.Child("start").Fail(Format(v.start) + " " + v.unit +
+                             " is outside the bounds [" + Format(v.bounds[0]) +
+                             ", " + Format(v.bounds[1]) + "]");
+  }
+  return v;
+}
+
+void ReadObjective(const json& j, const JsonPath& at, Objective* o) {
+  if (!j.is_object())
+    at.Fail(DescribeJsonValue(j) + " is not an object: expected " +
+            "{\"maximize\": QUANTITY, ...} or {\"minimize\": ...}");
+  const bool max = j.contains("maximize"), min = j.contains("minimize");
+  if (max == min)
+    at.Fail("expected exactly one of \"maximize\" and \"minimize\"");
+  o->maximize = max;
+  const std::string key = max ? "maximize" : "minimize";
+  const json& target = j[key];
+  if (target.is_array()) {
+    ReadObjectKeys(j, at, "the objective", {{key, true}});
+    if (target.empty()) at.Child(key).Fail("empty weighted sum");
+    for (std::size_t i = 0; i < target.size(); ++i) {
+      const JsonPath term_at = at.Child(key).Child(i);
+      ObjectiveTerm t;
+      t.quantity = ReadQuantity(
+          target[i], term_at, "quantity", {{"weight", true, "a number"}});
+      t.weight = ReadNumberMember(
+          target[i], "weight", term_at, {"weight", "", NumberSign::kAny});
+      o->terms.push_back(t);
+    }
+  } else {
+    o->terms.push_back({ReadQuantity(j, at, key, {}), 1.0});
+  }
+}
+
+}  // namespace
+
+Study StudyFromJson(const json& j, const std::string& file) {
+  const JsonPath root{file, ""};
+  // The format first: another version's keys would only confuse.
+  if (j.is_object() && j.contains("format") && j["format"] != kStudyFormat)
+    root.Child("format").Fail(DescribeJsonValue(j["format"]) +
+                              " is not supported: expected \"" + kStudyFormat +
+                              "\"");
+  ReadObjectKeys(j,
+                 root,
+                 "the study",
+                 {{"format", true, kStudyFormat},
+                  {"description", false},
+                  {"params", true, "a parameter set or a file name"},
+                  {"variables", true, "{\"NAME\": {\"set\", \"bounds\"}}"},
+                  {"objective", true, "{\"maximize\": QUANTITY}"},
+                  {"constraints", false},
+                  {"speeds", true, "speeds in m/s"},
+                  {"algorithm", false}});
+  Study s;
+  s.file = file;
+  if (j.contains("description"))
+    s.description =
+        ReadString(j["description"], root.Child("description"), "a string");
+  if (j["params"].is_string()) {
+    const std::filesystem::path base =
+        std::filesystem::path(file).parent_path();
+    s.params = LoadParametersFile(
+        (base / j["params"].get<std::string>()).lexically_normal().string());
+  } else {
+    s.params = ParametersFromJson(j["params"], file, "/params");
+  }
+  const JsonPath vars_at = root.Child("variables");
+  if (!j["variables"].is_object() || j["variables"].empty())
+    vars_at.Fail(DescribeJsonValue(j["variables"]) +
+                 " is not a non-empty object of variables");
+  std::set<int> used;
+  for (const auto& [name, value] : j["variables"].items())
+    s.variables.push_back(
+        ReadVariable(name, value, vars_at.Child(name), s.params, &used));
+  ReadObjective(j["objective"], root.Child("objective"), &s.objective);
+  if (j.contains("constraints")) {
+    const JsonPath c_at = root.Child("constraints");
+    if (!j["constraints"].is_array())
+      c_at.Fail(DescribeJsonValue(j["constraints"]) + " is not an array");
+    for (std::size_t i = 0; i < j["constraints"].size(); ++i) {
+      const json& c = j["constraints"][i];
+      DesignConstraint dc;
+      dc.quantity = ReadQuantity(
+          c, c_at.Child(i), "quantity", {{"min", false}, {"max", false}});
+      const NumberSpec bound{
+          "bound of " + dc.quantity.name, "", NumberSign::kAny};
+      if (c.contains("min"))
+        dc.min = ReadNumberMember(c, "min", c_at.Child(i), bound);
+      if (c.contains("max"))
+        dc.max = ReadNumberMember(c, "max", c_at.Child(i), bound);
+      if (!dc.min && !dc.max)
+        c_at.Child(i).Fail("a constraint needs \"min\", \"max\" or both");
+      if (dc.min && dc.max && !(*dc.min <= *dc.max))
+        c_at.Child(i).Fail("min " + Format(*dc.min) + " is above max " +
+                           Format(*dc.max));
+      s.constraints.push_back(dc);
+    }
+  }
+  const JsonPath speeds_at = root.Child("speeds");
+  if (!j["speeds"].is_array() || j["speeds"].empty())
+    speeds_at.Fail(DescribeJsonValue(j["speeds"]) +
+                   " is not a non-empty array of speeds in m/s");
+  for (std::size_t i = 0; i < j["speeds"].size(); ++i)
+    s.speeds.push_back(ReadNumber(j["speeds"][i],
+                                  speeds_at.Child(i),
+                                  {"speed", "m/s", NumberSign::kPositive}));
+  if (j.contains("algorithm")) {
+    const json& a = j["algorithm"];
+    const JsonPath a_at = root.Child("algorithm");
+    ReadObjectKeys(a,
+                   a_at,
+                   "the algorithm",
+                   {{"name", true, "an NLopt name, e.g. GN_ISRES"},
+                    {"max_evaluations", false},
+                    {"seed", false},
+                    {"xtol_rel", false},
+                    {"population", false},
+                    {"refine", false},
+                    {"refine_evaluations", false}});
+    const std::vector<std::string> names = {
+        "GN_ISRES", "GN_DIRECT_L", "GN_CRS2_LM", "LN_COBYLA", "LN_BOBYQA"};
+    s.algorithm.name =
+        ReadChoice(a["name"], a_at.Child("name"), names, "NLopt algorithm");
+    if (a.contains("max_evaluations"))
+      s.algorithm.max_evaluations = ReadInteger(a["max_evaluations"],
+                                                a_at.Child("max_evaluations"),
+                                                1,
+                                                10000000,
+                                                "evaluation budget");
+    if (a.contains("seed"))
+      s.algorithm.seed = static_cast<uint64_t>(
+          ReadInteger(a["seed"], a_at.Child("seed"), 0, 2147483647, "seed"));
+    s.algorithm.xtol_rel = ReadOptionalNumberMember(
+        a,
+        "xtol_rel",
+        a_at,
+        {"relative tolerance", "", NumberSign::kPositive},
+        s.algorithm.xtol_rel);
+    if (a.contains("population"))
+      s.algorithm.population = ReadInteger(
+          a["population"], a_at.Child("population"), 1, 100000, "population");
+    if (a.contains("refine")) {
+      s.algorithm.refine = ReadChoice(a["refine"],
+                                      a_at.Child("refine"),
+                                      {"LN_COBYLA", "LN_BOBYQA"},
+                                      "local refinement algorithm");
+      s.algorithm.refine_evaluations = 200;
+    }
+    if (a.contains("refine_evaluations"))
+      s.algorithm.refine_evaluations =
+          ReadInteger(a["refine_evaluations"],
+                      a_at.Child("refine_evaluations"),
+                      1,
+                      10000000,
+                      "refinement budget");
+    bool constrained = false;
+    for (const std::string& n : {s.algorithm.name, s.algorithm.refine}) {
+      if (!n.empty() && KnownAlgorithm(n, &constrained) && !constrained &&
+          !s.constraints.empty())
+        a_at.Child(n == s.algorithm.name ? "name" : "refine")
+            .Fail(Quoted(n) + " cannot handle the study's constraints: use " +
+                  "GN_ISRES or LN_COBYLA");
+    }
+  } else {
+    s.algorithm.name = s.constraints.empty() ? "GN_DIRECT_L" : "GN_ISRES";
+  }
+  // Every corner of the design box must be a valid parameter set (the
+  // l-geometry, finiteness); the loader of parameter files judges.
+  const std::size_t n = s.variables.size();
+  if (n <= 12) {
+    for (std::size_t corner = 0; corner < (std::size_t{1} << n); ++corner) {
+      std::vector<double> x;
+      for (std::size_t i = 0; i < n; ++i)
+        x.push_back(s.variables[i].bounds[(corner >> i) & 1]);
+      ParametersFromJson(
+          json::parse(ParametersToJson(ApplyVariables(s, x)).dump()),
+          file + " (a corner of the variables' bounds)",
+          "/params");
+    }
+  }
+  return s;
+}
+
+Study LoadStudyFile(const std::string& path) {
+  return StudyFromJson(ParseJsonFile(path), path);
+}
+
+}  // namespace railid

@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: MIT
+// identify sweep's grid: -j 1 and -j 2 give identical results in the same
+// order (test 5), and each point equals a direct evaluation.
+#include "railid/design/sweep.h"
+
+#include <gtest/gtest.h>
+
+#include "design/study_fixtures.h"
+#include "railid/core/error.h"
+#include "railid/design/design_json.h"
+#include "railid/design/tune.h"
+
+namespace railid {
+namespace {
+
+TEST(Sweep, OneAndTwoThreadsGiveIdenticalResults) {
+  const Study study = testing::SecondaryDampingStudy();
+  SweepOptions o;
+  o.axes = {{"secondary_k", 5}, {"secondary_s", 4}};
+  o.threads = 1;
+  const SweepSummary serial = Sweep(study, o);
+  o.threads = 2;
+  const SweepSummary parallel = Sweep(study, o);
+  ASSERT_EQ(serial.points.size(), 20u);
+  ASSERT_EQ(parallel.points.size(), 20u);
+  nlohmann::ordered_json a = SweepSummaryToJson(study, serial);
+  nlohmann::ordered_json b = SweepSummaryToJson(study, parallel);
+  a.erase("time_s");
+  b.erase("time_s");
+  EXPECT_EQ(a.dump(), b.dump());
+  // Grid order: row-major, last axis fastest; values from the bounds.
+  EXPECT_EQ(serial.points[1].x[1], FromUnit(study.variables[1], 1.0 / 3.0));
+  EXPECT_EQ(serial.points[4].x[0], FromUnit(study.variables[0], 0.25));
+  EXPECT_EQ(serial.points[19].x, (std::vector<double>{1.5e6, 4e6}));
+  // A point equals the candidate evaluated on its own.
+  const CandidateEvaluation direct =
+      EvaluateCandidate(study, serial.points[7].x);
+  EXPECT_EQ(direct.objective, serial.points[7].objective);
+}
+
+TEST(Sweep, RejectsBadAxes) {
+  const Study study = testing::SecondaryDampingStudy();
+  SweepOptions o;
+  o.axes = {{"secondary_q", 5}};
+  EXPECT_THROW(Sweep(study, o), InputError);
+  o.axes = {{"secondary_k", 1}};
+  EXPECT_THROW(Sweep(study, o), InputError);
+  o.axes = {{"secondary_k", 3}, {"secondary_k", 3}};
+  EXPECT_THROW(Sweep(study, o), InputError);
+}
+
+}  // namespace
+}  // namespace railid
