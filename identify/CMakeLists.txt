@@ -5,3 +5,5 @@ add_executable(identify ${RAILID_CLI_SOURCES})
 target_link_libraries(identify PRIVATE railid::core CLI11::CLI11 railid_warnings)
 # `identify fit --plot` runs tools/plot_fit.py from the source tree.
 target_compile_definitions(identify PRIVATE RAILID_TOOLS_DIR="${PROJECT_SOURCE_DIR}/tools")
+# Argument parsing only: optimising CLI11's templates buys nothing.
+target_compile_options(identify PRIVATE -O1)

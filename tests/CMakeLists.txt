@@ -14,6 +14,9 @@ foreach(source ${RAILID_TEST_SOURCES})
     RAILID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RAILID_IDENTIFY_PATH="$<TARGET_FILE:identify>")
   add_dependencies(${name} identify)
+  # The tests' own code is not what they time (benchmarks do that); at -O1
+  # the template instantiations in them compile in about half the time.
+  target_compile_options(${name} PRIVATE -O1)
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
