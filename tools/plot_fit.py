@@ -46,7 +46,9 @@ import json
 import math
 import os
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_output import write_all  # noqa: E402
 
 import numpy as np
 
@@ -547,31 +549,6 @@ def draw_all(d, model, fit, title):
     ], plt
 
 
-def write_all(figures, plt, folder):
-    """Draws each figure into a temporary file in `folder`, then renames all."""
-    os.makedirs(folder, exist_ok=True)
-    umask = os.umask(0)
-    os.umask(umask)
-    temps = []
-    try:
-        for name, draw in figures:
-            fig = draw()
-            fd, temp = tempfile.mkstemp(prefix=".plot_fit_", suffix=".png", dir=folder)
-            temps.append((temp, name))
-            with os.fdopen(fd, "wb") as f:
-                fig.savefig(f, format="png", dpi=110)
-                f.flush()
-                os.fsync(f.fileno())
-            plt.close(fig)
-            os.chmod(temp, 0o666 & ~umask)  # mkstemp creates 0600
-        for temp, name in temps:
-            os.replace(temp, os.path.join(folder, name))
-        temps = []
-    finally:
-        for temp, _ in temps:
-            if os.path.exists(temp):
-                os.unlink(temp)
-
 
 def main(argv):
     parser = argparse.ArgumentParser(prog="plot_fit.py", description=__doc__.split("\n")[0])
@@ -601,7 +578,7 @@ def main(argv):
         if dataset["description"]:
             title = f"{title}: {dataset['description']}"[:110]
         figures, plt = draw_all(dataset, model, fit, title)
-        write_all(figures, plt, args.out)
+        write_all(figures, plt, args.out, prefix=".plot_fit_")
     except OSError as e:
         sys.stderr.write(f"{PROG}: {args.out}: cannot write the figures: {e.strerror or e}\n")
         return 3

@@ -23,7 +23,9 @@ import json
 import math
 import os
 import sys
-import tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_output import write_all  # noqa: E402
 
 PROG = "plot_study"
 SWEEP_FORMAT = "railid-sweep/1"
@@ -207,28 +209,6 @@ def tune_figures(plt, d, title):
     return [("convergence.png", convergence), ("variables.png", variables)]
 
 
-def write_all(figures, plt, folder):
-    os.makedirs(folder, exist_ok=True)
-    umask = os.umask(0)
-    os.umask(umask)
-    temps = []
-    try:
-        for name, draw in figures:
-            fig = draw()
-            fd, temp = tempfile.mkstemp(prefix=".plot_study_", suffix=".png", dir=folder)
-            temps.append((temp, name))
-            with os.fdopen(fd, "wb") as out:
-                fig.savefig(out, format="png", dpi=110)
-            plt.close(fig)
-            os.chmod(temp, 0o666 & ~umask)
-        for temp, name in temps:
-            os.replace(temp, os.path.join(folder, name))
-        temps = []
-    finally:
-        for temp, _ in temps:
-            if os.path.exists(temp):
-                os.unlink(temp)
-
 
 def main(argv):
     parser = argparse.ArgumentParser(prog="plot_study.py", description=__doc__.split("\n")[0])
@@ -253,7 +233,7 @@ def main(argv):
             figures = sweep_figures(plt, data, title)
         else:
             figures = tune_figures(plt, data, title)
-        write_all(figures, plt, args.out)
+        write_all(figures, plt, args.out, prefix=".plot_study_")
     except OSError as e:
         sys.stderr.write(f"{PROG}: {args.out}: cannot write the figures: {e.strerror or e}\n")
         return 3
