@@ -1,11 +1,8 @@
 // SPDX-License-Identifier: MIT
 // tools/plot_record.py: draws a PNG for a valid dataset (with and without an
 // irregularity), writes it atomically, and exits 2 on a bad file.
-#include <fcntl.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <set>
@@ -14,6 +11,7 @@
 
 #include "railid/io/dataset_json.h"
 #include "railid/io/params_json.h"
+#include "testing/script_runner.h"
 #include "testing/test_util.h"
 
 namespace railid {
@@ -27,41 +25,11 @@ const std::string kScript =
     std::string(RAILID_SOURCE_DIR) + "/tools/plot_record.py";
 const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
 
-struct ScriptRun {
-  int exit_code = -1;
-  std::string err;
-};
+using ::railid::testing::ScriptRun;
 
-// Runs /usr/bin/python3 tools/plot_record.py `args`, stderr to a file.
+// Runs /usr/bin/python3 tools/plot_record.py `args`.
 ScriptRun RunScript(const std::vector<std::string>& args) {
-  const TempDir capture("railid_plot_err");
-  const std::string err_path = capture.Path("stderr");
-  std::vector<std::string> storage = {"/usr/bin/python3", kScript};
-  storage.insert(storage.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  for (std::string& a : storage) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const pid_t pid = ::fork();
-  if (pid == 0) {
-    const int err =
-        ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int null = ::open("/dev/null", O_WRONLY);
-    if (err < 0 || null < 0 || ::dup2(err, 2) < 0 || ::dup2(null, 1) < 0) {
-      ::_exit(126);
-    }
-    ::execv(argv[0], argv.data());
-    ::_exit(127);
-  }
-  ScriptRun run;
-  int status = 0;
-  if (pid < 0 || ::waitpid(pid, &status, 0) != pid) {
-    ADD_FAILURE() << "cannot run " << kScript;
-    return run;
-  }
-  run.exit_code =
-      WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  run.err = ReadFile(err_path);
-  return run;
+  return ::railid::testing::RunPythonScript(kScript, args);
 }
 
 // Manchester coach at 50 m/s, 1 s at 512 Hz of sinusoidal forces, and a
