@@ -140,6 +140,7 @@ void Run(const Options& a) {
   if (!dataset.irregularity) {
     throw InputError(a.dataset_path, "/irregularity", capability);
   }
+  CheckFitInputs(dataset, o);  // before the first line on stderr
   if (!a.quiet) {
     std::fprintf(
         stderr,

@@ -11,6 +11,7 @@
 
 #include "output.h"
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/fe/fe_support.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/irregularity_json.h"
@@ -40,6 +41,7 @@ struct Options {
   std::vector<std::string> free;
   std::vector<double> band;
   std::string out_path;
+  bool quiet = false;
 };
 
 // "150" (N) or "2%" (of the dynamic rms).
@@ -148,6 +150,16 @@ void Run(const Options& a) {
       throw InputError(
           "", "--band", "expected two frequencies F_LO,F_HI in Hz");
     o.band_hz = std::array<double, 2>{a.band[0], a.band[1]};
+    if (!(a.band[0] >= 0.0 && a.band[0] < a.band[1] &&
+          a.band[1] <= a.rate / 2.0)) {
+      throw InputError("",
+                       "--band",
+                       FormatNumber(a.band[0]) + "," + FormatNumber(a.band[1]) +
+                           " Hz: expected 0 <= F_LO < F_HI <= " +
+                           FormatNumber(a.rate / 2.0) +
+                           " Hz (the Nyquist frequency of --rate " +
+                           FormatNumber(a.rate) + " Hz)");
+    }
   }
   Parameters<double> p = LoadParametersFile(a.params_path);
   p = ApplyParameterOverrides(p, a.set, "--set");
@@ -171,69 +183,71 @@ void Run(const Options& a) {
   }
   const SimulationResult r =
       Simulate(p, a.params_path, irregularity, a.irregularity_path, o);
-  for (const std::string& note : r.notes)
-    std::cerr << "identify simulate: note: " << note << "\n";
   const Dataset& d = r.dataset;
-  std::fprintf(stderr,
-               "identify simulate: %zu samples per wheel at %g Hz (%g s), "
-               "carbody centre from x0 = %.6g m at v = %g m/s\n",
-               d.record.size(),
-               d.record.sample_rate,
-               d.record.duration(),
-               d.record.x0,
-               p.v);
-  std::fprintf(stderr,
-               "  lead-in %.3f s (decay rate %.4g 1/s, set by %s); "
-               "irregularity over [%.6g, %.6g] m, %zu points every %.6g m\n",
-               r.lead_in.seconds,
-               r.lead_in.decay_rate,
-               r.lead_in.limited_by.c_str(),
-               r.span[0],
-               r.span[1],
-               d.irregularity->values.size(),
-               d.irregularity->dx);
-  if (r.fe) {
-    const FeRecord& fe = *r.fe;
-    const FeDiscretisation& d = fe.discretisation;
+  if (!a.quiet) {
+    for (const std::string& note : r.notes)
+      std::cerr << "identify simulate: note: " << note << "\n";
     std::fprintf(stderr,
-                 "  finite elements: %s support, %s contact; element %.4g m "
-                 "(shortest wavelength %.4g m at f_max %g Hz), dt %.4g s "
-                 "(%d steps per sample), window %.4g m (%d DOFs, margin %.3g "
-                 "m, absorbers 2 x %.3g m)\n",
-                 ToString(o.fe_support->type),
-                 ToString(o.fe_contact),
-                 d.element_size,
-                 d.shortest_wavelength,
-                 d.max_frequency,
-                 d.time_step,
-                 d.substeps,
-                 fe.window_length,
-                 fe.dofs,
-                 d.margin,
-                 d.absorber_length);
+                 "identify simulate: %zu samples per wheel at %g Hz (%g s), "
+                 "carbody centre from x0 = %.6g m at v = %g m/s\n",
+                 d.record.size(),
+                 d.record.sample_rate,
+                 d.record.duration(),
+                 d.record.x0,
+                 p.v);
     std::fprintf(stderr,
-                 "  %ld time steps from the static start, %d "
-                 "factorisations; smallest contact force %.6g N%s\n",
-                 fe.steps,
-                 fe.factorisations,
-                 fe.min_contact_force,
-                 fe.contact_loss_steps > 0
-                     ? (", contact lost at " +
-                        std::to_string(fe.contact_loss_steps) + " steps")
-                           .c_str()
-                     : "");
-    std::fprintf(stderr,
-                 "  dynamic force rms %.6g N, noise sigma %.6g N\n",
-                 r.dynamic_rms,
-                 r.noise_sigma);
-  } else {
-    std::fprintf(stderr,
-                 "  FFT window %zu samples, %d exact evaluations of H(f); "
-                 "dynamic force rms %.6g N, noise sigma %.6g N\n",
-                 r.fft_size,
-                 r.frf_evaluations,
-                 r.dynamic_rms,
-                 r.noise_sigma);
+                 "  lead-in %.3f s (decay rate %.4g 1/s, set by %s); "
+                 "irregularity over [%.6g, %.6g] m, %zu points every %.6g m\n",
+                 r.lead_in.seconds,
+                 r.lead_in.decay_rate,
+                 r.lead_in.limited_by.c_str(),
+                 r.span[0],
+                 r.span[1],
+                 d.irregularity->values.size(),
+                 d.irregularity->dx);
+    if (r.fe) {
+      const FeRecord& fe = *r.fe;
+      const FeDiscretisation& d = fe.discretisation;
+      std::fprintf(stderr,
+                   "  finite elements: %s support, %s contact; element %.4g m "
+                   "(shortest wavelength %.4g m at f_max %g Hz), dt %.4g s "
+                   "(%d steps per sample), window %.4g m (%d DOFs, margin %.3g "
+                   "m, absorbers 2 x %.3g m)\n",
+                   ToString(o.fe_support->type),
+                   ToString(o.fe_contact),
+                   d.element_size,
+                   d.shortest_wavelength,
+                   d.max_frequency,
+                   d.time_step,
+                   d.substeps,
+                   fe.window_length,
+                   fe.dofs,
+                   d.margin,
+                   d.absorber_length);
+      std::fprintf(stderr,
+                   "  %ld time steps from the static start, %d "
+                   "factorisations; smallest contact force %.6g N%s\n",
+                   fe.steps,
+                   fe.factorisations,
+                   fe.min_contact_force,
+                   fe.contact_loss_steps > 0
+                       ? (", contact lost at " +
+                          std::to_string(fe.contact_loss_steps) + " steps")
+                             .c_str()
+                       : "");
+      std::fprintf(stderr,
+                   "  dynamic force rms %.6g N, noise sigma %.6g N\n",
+                   r.dynamic_rms,
+                   r.noise_sigma);
+    } else {
+      std::fprintf(stderr,
+                   "  FFT window %zu samples, %d exact evaluations of H(f); "
+                   "dynamic force rms %.6g N, noise sigma %.6g N\n",
+                   r.fft_size,
+                   r.frf_evaluations,
+                   r.dynamic_rms,
+                   r.noise_sigma);
+    }
   }
   WriteResult(DatasetToJson(d).dump() + "\n", a.out_path);
 }
@@ -317,6 +331,7 @@ void AddSimulateCommand(CLI::App& app) {
                   a->out_path,
                   "Write the dataset to FILE (atomically) instead of stdout")
       ->type_name("FILE");
+  cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
   cmd->callback([a]() { Run(*a); });
 }
 

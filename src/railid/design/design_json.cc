@@ -101,7 +101,6 @@ ordered_json TuneSummaryToJson(const Study& study, const TuneSummary& s) {
   j["stopped_by_error"] = s.stopped_by_error;
   j["evaluations"] = s.evaluations;
   j["failed_evaluations"] = s.failed_evaluations;
-  j["time_s"] = s.time_s;
   ordered_json vars = VariablesToJson(study);
   for (std::size_t i = 0; i < vars.size(); ++i)
     vars[i]["optimum"] = s.optimum[i];
@@ -207,7 +206,6 @@ ordered_json SweepSummaryToJson(const Study& study, const SweepSummary& s) {
                  {"objective", Number(b.objective)},
                  {"feasible", b.feasible}};
   }
-  j["time_s"] = s.time_s;
   return j;
 }
 

@@ -175,11 +175,19 @@ const char* ToString(FitLoss loss) {
   return "?";
 }
 
-FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
-  const auto start = std::chrono::steady_clock::now();
-  FitSummary out;
-  // Free set, bounds and band: options, then the dataset's fit block, then
-  // the built-in defaults.
+namespace {
+
+// The free set, its bounds and the residual band: options, then the
+// dataset's fit block, then the built-in defaults. Everything here is checked
+// before any model evaluation, so bad input costs nothing.
+struct FitSetup {
+  std::vector<FreeParameter> free;
+  std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
+  ResidualOptions residual;
+};
+
+FitSetup ResolveFitSetup(const Dataset& dataset, const FitOptions& options) {
+  FitSetup setup;
   std::vector<std::string> names = options.free;
   std::string where = "--free";
   std::string file;
@@ -189,22 +197,69 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
     file = dataset.file;
   }
   if (names.empty()) names = {"s", "k", "sH", "kH"};
-  std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
-  if (dataset.fit) bounds = dataset.fit->bounds;
-  for (const auto& b : options.bounds) bounds.push_back(b);
-  out.free = MakeFreeParameters(names, bounds, dataset.params, file, where);
+  // The option bounds on their own first, so that a bad one is reported
+  // where it was given rather than at the free list.
+  for (const auto& b : options.bounds) {
+    MakeFreeParameters({b.first}, {b}, dataset.params, "", "--bounds");
+  }
+  if (dataset.fit) setup.bounds = dataset.fit->bounds;
+  for (const auto& b : options.bounds) setup.bounds.push_back(b);
+  setup.free =
+      MakeFreeParameters(names, setup.bounds, dataset.params, file, where);
+
+  setup.residual = options.residual;
+  std::string band_file;
+  std::string band_where = "--band";
+  bool user_band = true;
+  if (options.band_hz) {
+    setup.residual.band_hz = *options.band_hz;
+  } else if (dataset.fit && dataset.fit->band_hz) {
+    setup.residual.band_hz = *dataset.fit->band_hz;
+    band_file = dataset.file;
+    band_where = "/fit/band_hz";
+  } else {
+    user_band = false;
+  }
+  const std::array<double, 2>& band = setup.residual.band_hz;
+  if (!(band[0] >= 0.0 && band[0] < band[1])) {
+    throw InputError(band_file, band_where, "expected 0 <= f_lo < f_hi Hz");
+  }
+  // A band given by the user must lie below the record's Nyquist frequency
+  // (the built-in default is clipped to the record instead).
+  const double nyquist = dataset.record.sample_rate / 2.0;
+  if (user_band && band[1] > nyquist) {
+    char text[200];
+    std::snprintf(text,
+                  sizeof text,
+                  "the band %g - %g Hz reaches above the record's Nyquist "
+                  "frequency %g Hz (sample rate %g Hz): expected f_hi <= %g Hz",
+                  band[0],
+                  band[1],
+                  nyquist,
+                  dataset.record.sample_rate,
+                  nyquist);
+    throw InputError(band_file, band_where, text);
+  }
+  return setup;
+}
+
+}  // namespace
+
+void CheckFitInputs(const Dataset& dataset, const FitOptions& options) {
+  ResolveFitSetup(dataset, options);
+}
+
+FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  FitSummary out;
+  FitSetup setup = ResolveFitSetup(dataset, options);
+  out.seed = options.seed;
+  out.free = std::move(setup.free);
+  const std::vector<std::pair<std::string, std::array<double, 2>>>& bounds =
+      setup.bounds;
+  const ResidualOptions& residual_options = setup.residual;
   const int n = static_cast<int>(out.free.size());
 
-  ResidualOptions residual_options = options.residual;
-  if (options.band_hz) {
-    residual_options.band_hz = *options.band_hz;
-  } else if (dataset.fit && dataset.fit->band_hz) {
-    residual_options.band_hz = *dataset.fit->band_hz;
-  }
-  if (!(residual_options.band_hz[0] >= 0.0 &&
-        residual_options.band_hz[0] < residual_options.band_hz[1])) {
-    throw InputError(file, "--band", "expected 0 <= f_lo < f_hi Hz");
-  }
   const RecordResidual residual(dataset, out.free, residual_options);
   out.band_hz = residual.band_hz();
   out.notes = residual.notes();

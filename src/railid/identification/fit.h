@@ -71,8 +71,10 @@ struct FitSummary {
   std::string termination;  ///< Ceres' termination type and message
   int iterations = 0;
   int evaluations = 0;  ///< residual evaluations (all stages)
+  /// Wall time [s]; on stderr only, so that result files are reproducible.
   double time_s = 0.0;
   FitMethod method = FitMethod::kLocal;
+  uint64_t seed = 1;             ///< FitOptions::seed (recorded in the result)
   std::string global_algorithm;  ///< "" when no global search ran
   int global_evaluations = 0;
   std::vector<double> global_best;  ///< paper values
@@ -89,6 +91,10 @@ struct FitSummary {
   /// Modelled total forces at the estimate, full band [N] (for plots).
   std::array<std::vector<double>, 4> model_record;
 };
+
+/// Checks the free names, bounds and band of a fit of `dataset` without
+/// evaluating the model: the InputErrors Fit would raise for them.
+void CheckFitInputs(const Dataset& dataset, const FitOptions& options);
 
 /// Fits `dataset`. Bad names, bounds, bands or datasets are InputErrors
 /// (`free_where` names where the free list came from: "--free" or

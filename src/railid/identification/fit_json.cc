@@ -118,10 +118,10 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
   out["num_residuals"] = s.num_residuals;
   out["loss"] = s.loss;
   out["method"] = s.method == FitMethod::kGlobal ? "global" : "local";
+  out["seed"] = s.seed;
   out["termination"] = s.termination;
   out["iterations"] = s.iterations;
   out["evaluations"] = s.evaluations;
-  out["time_s"] = s.time_s;
   if (!s.global_algorithm.empty()) {
     json best;
     for (std::size_t m = 0; m < n; ++m) best[s.free[m].name] = s.global_best[m];

@@ -5,16 +5,11 @@
 #include <cstdio>
 
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/io/json_input.h"
 
 namespace railid {
 namespace {
-
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
 
 bool IsGeometry(const std::string& name) {
   return name.size() == 2 && name[0] == 'l' && name[1] >= '1' && name[1] <= '6';
@@ -86,18 +81,19 @@ std::vector<FreeParameter> MakeFreeParameters(
       if (bound_name == name) b = given;
     }
     if (!b) {
-      fail("\"" + name + "\" = " + Number(value) + " " + info.unit +
+      fail("\"" + name + "\" = " + FormatNumber(value) + " " + info.unit +
            " has no built-in bounds: give them in the fit block's \"bounds\"");
     }
     f.lower = (*b)[0];
     f.upper = (*b)[1];
     if (!(f.lower < f.upper) || !std::isfinite(f.lower) ||
         !std::isfinite(f.upper)) {
-      fail("bounds [" + Number(f.lower) + ", " + Number(f.upper) + "] " +
-           info.unit + " of \"" + name + "\": expected lower < upper, finite");
+      fail("bounds [" + FormatNumber(f.lower) + ", " + FormatNumber(f.upper) +
+           "] " + info.unit + " of \"" + name +
+           "\": expected lower < upper, finite");
     }
     if (f.lower < 0.0) {
-      fail("lower bound " + Number(f.lower) + " " + info.unit + " of \"" +
+      fail("lower bound " + FormatNumber(f.lower) + " " + info.unit + " of \"" +
            name + "\": the parameter cannot be negative");
     }
     if (f.lower == 0.0 && info.constraint == ParameterInfo::kPositive) {
@@ -106,9 +102,10 @@ std::vector<FreeParameter> MakeFreeParameters(
     }
     f.log_scale = f.lower > 0.0;
     if (!(value >= f.lower && value <= f.upper)) {
-      fail("the initial value of \"" + name + "\", " + Number(value) + " " +
-           info.unit + ", lies outside its bounds [" + Number(f.lower) + ", " +
-           Number(f.upper) + "] " + info.unit);
+      fail("the initial value of \"" + name + "\", " + FormatNumber(value) +
+           " " + info.unit + ", lies outside its bounds [" +
+           FormatNumber(f.lower) + ", " + FormatNumber(f.upper) + "] " +
+           info.unit);
     }
     out.push_back(f);
   }

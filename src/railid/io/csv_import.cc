@@ -18,6 +18,7 @@
 #include <vector>
 
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 
 namespace railid {
 namespace {
@@ -45,12 +46,6 @@ std::string Trim(const std::string& s) {
 std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // Nine significant digits, enough to tell neighbouring samples apart.
-std::string Number(double x) {
-  char buffer[40];
-  std::snprintf(buffer, sizeof buffer, "%.9g", x);
-  return buffer;
-}
-
 std::string LineWhere(std::size_t line) {
   return "line " + std::to_string(line);
 }
@@ -251,14 +246,14 @@ ForceCsv ParseForceCsv(const std::string& text,
   if (!(std::isfinite(sample_rate) && sample_rate > 0.0)) {
     throw InputError("",
                      "--rate",
-                     Number(sample_rate) +
+                     FormatNumber(sample_rate, 9) +
                          " is not a valid sample rate: expected a positive, "
                          "finite number in Hz");
   }
   if (!std::isfinite(x0)) {
     throw InputError("",
                      "--x0",
-                     Number(x0) +
+                     FormatNumber(x0, 9) +
                          " is not a valid carbody-centre position at the "
                          "first sample: expected a finite number in m");
   }
@@ -315,11 +310,13 @@ ForceCsv ParseForceCsv(const std::string& text,
               CellWhere(row.line, 1),
               "t = " + Quoted(row.fields[0]) + " s is not the time of sample " +
                   std::to_string(n) + ", t_0 + " + std::to_string(n) + " / (" +
-                  Number(sample_rate) + " Hz) = " + Number(expected) +
-                  " s (t_0 = " + Number(out.t_first) + " s on line " +
+                  FormatNumber(sample_rate, 9) +
+                  " Hz) = " + FormatNumber(expected, 9) +
+                  " s (t_0 = " + FormatNumber(out.t_first, 9) + " s on line " +
                   std::to_string(table.rows.front().line) +
                   "): expected uniform sampling at --rate " +
-                  Number(sample_rate) + " Hz, to 1 % of a sample period");
+                  FormatNumber(sample_rate, 9) +
+                  " Hz, to 1 % of a sample period");
         }
       }
     }
@@ -394,12 +391,14 @@ SampledProfile ParseProfileGridCsv(const std::string& text,
       throw InputError(
           file,
           CellWhere(rows[j].line, 1),
-          "x = " + Quoted(rows[j].fields[0]) + " m is " + Number(here) +
+          "x = " + Quoted(rows[j].fields[0]) + " m is " +
+              FormatNumber(here, 9) +
               " m after x = " + Quoted(rows[j - 1].fields[0]) + " m on line " +
               std::to_string(rows[j - 1].line) +
               ", but the grid spacing of lines " +
               std::to_string(rows[0].line) + " and " +
-              std::to_string(rows[1].line) + " is dx = " + Number(step) +
+              std::to_string(rows[1].line) +
+              " is dx = " + FormatNumber(step, 9) +
               " m: expected a uniform grid x_start + j dx (dx constant to "
               "1e-9 relative)");
     }

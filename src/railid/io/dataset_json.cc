@@ -16,6 +16,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/json_input.h"
 #include "railid/io/params_json.h"
@@ -29,12 +30,6 @@ constexpr const char kParamsPointer[] = "/params";
 constexpr const char kWhat[] = "the dataset";
 
 // Six significant digits, as the parameter-file messages.
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-
 std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
 const NumberSpec& SampleRateSpec() {
@@ -207,8 +202,8 @@ ForceRecord ReadRecord(const json& j, const JsonPath& at) {
       }
       NumberSpec spec = ForceSpec(i);
       spec.description +=
-          " at t = " + Number(static_cast<double>(n) / record.sample_rate) +
-          " s";
+          " at t = " +
+          FormatNumber(static_cast<double>(n) / record.sample_rate) + " s";
       out.push_back(ReadNumber(x, channel_at.Child(n), spec));
     }
   }
@@ -256,8 +251,9 @@ std::array<double, 2> ReadBound(const json& j,
   bound[1] =
       ReadNumber(j[1], at.Child(1), ParameterSpec(info, "upper bound of "));
   if (!(bound[0] < bound[1])) {
-    at.Fail("[" + Number(bound[0]) + ", " + Number(bound[1]) + "] " +
-            info.unit + " are not valid " + what + ": expected lower < upper");
+    at.Fail("[" + FormatNumber(bound[0]) + ", " + FormatNumber(bound[1]) +
+            "] " + info.unit + " are not valid " + what +
+            ": expected lower < upper");
   }
   return bound;
 }
@@ -274,10 +270,55 @@ std::optional<std::array<double, 2>> ReadBand(const json& j,
   band[1] = ReadNumber(
       j[1], at.Child(1), {"upper band edge", "Hz", NumberSign::kPositive});
   if (!(band[0] < band[1])) {
-    at.Fail("[" + Number(band[0]) + ", " + Number(band[1]) +
+    at.Fail("[" + FormatNumber(band[0]) + ", " + FormatNumber(band[1]) +
             "] Hz is not a valid fit band: expected 0 <= f_lo < f_hi");
   }
   return band;
+}
+
+uint64_t ReadSeedMember(const json& j, const char* key, const JsonPath& at) {
+  const json& value = j.at(key);
+  if (!value.is_number_unsigned()) {
+    at.Child(key).Fail(DescribeJsonValue(value) +
+                       " is not a valid random seed: expected a non-negative "
+                       "integer (dimensionless)");
+  }
+  return value.get<uint64_t>();
+}
+
+std::string ReadStringMember(const json& j,
+                             const char* key,
+                             const JsonPath& at,
+                             const std::string& expected) {
+  const json& value = j.at(key);
+  if (!value.is_string()) {
+    at.Child(key).Fail(DescribeJsonValue(value) + ": expected " + expected);
+  }
+  return value.get<std::string>();
+}
+
+GeneratorInfo ReadGenerator(const json& j, const JsonPath& at) {
+  ReadObjectKeys(j,
+                 at,
+                 "the generator block",
+                 {{"program", true, "the program that made the dataset"},
+                  {"engine", true, "\"exact\" or \"fe\""},
+                  {"noise_sigma", true, "noise standard deviation, N"},
+                  {"noise_seed", true, "seed of the noise"},
+                  {"irregularity_seed", false, "seed of the irregularity"}});
+  GeneratorInfo g;
+  g.program = ReadStringMember(j, "program", at, "a string (free text)");
+  g.engine = ReadStringMember(j, "engine", at, "\"exact\" or \"fe\"");
+  if (g.engine != "exact" && g.engine != "fe") {
+    at.Child("engine").Fail("\"" + g.engine +
+                            "\": expected \"exact\" or \"fe\"");
+  }
+  g.noise_sigma = ReadNumberMember(
+      j, "noise_sigma", at, {"noise level", "N", NumberSign::kNonNegative});
+  g.noise_seed = ReadSeedMember(j, "noise_seed", at);
+  if (j.contains("irregularity_seed"))
+    g.irregularity_seed = ReadSeedMember(j, "irregularity_seed", at);
+  return g;
 }
 
 FitSettings ReadFit(const json& j, const JsonPath& at) {
@@ -389,7 +430,10 @@ Dataset DatasetFromJson(const json& j, const std::string& file) {
         "the force record {sample_rate [Hz], x0 [m], contact_force [N]}"},
        {"irregularity", false, "{x_start [m], dx [m], values [m]}"},
        {"truth", false, "true parameter values by name, SI units"},
-       {"fit", false, "{free, bounds, band_hz}"}});
+       {"fit", false, "{free, bounds, band_hz}"},
+       {"generator",
+        false,
+        "{program, engine, noise_sigma, noise_seed, irregularity_seed}"}});
   Dataset dataset;
   dataset.file = file;
   if (j.contains("description")) {
@@ -411,7 +455,23 @@ Dataset DatasetFromJson(const json& j, const std::string& file) {
   if (j.contains("truth")) {
     dataset.truth = ReadTruth(j.at("truth"), root.Child("truth"));
   }
-  if (j.contains("fit")) dataset.fit = ReadFit(j.at("fit"), root.Child("fit"));
+  if (j.contains("fit")) {
+    dataset.fit = ReadFit(j.at("fit"), root.Child("fit"));
+    const double nyquist = dataset.record.sample_rate / 2.0;
+    if (dataset.fit->band_hz && (*dataset.fit->band_hz)[1] > nyquist) {
+      root.Child("fit").Child("band_hz").Child(1).Fail(
+          FormatNumber((*dataset.fit->band_hz)[1]) +
+          " Hz is above the record's Nyquist frequency " +
+          FormatNumber(nyquist) + " Hz (/record/sample_rate " +
+          FormatNumber(dataset.record.sample_rate) +
+          " Hz): expected an upper band edge <= " + FormatNumber(nyquist) +
+          " Hz");
+    }
+  }
+  if (j.contains("generator")) {
+    dataset.generator =
+        ReadGenerator(j.at("generator"), root.Child("generator"));
+  }
   return dataset;
 }
 
@@ -479,6 +539,16 @@ nlohmann::ordered_json DatasetToJson(const Dataset& dataset) {
     if (fit.band_hz) block["band_hz"] = *fit.band_hz;
     out["fit"] = std::move(block);
   }
+  if (dataset.generator) {
+    const GeneratorInfo& g = *dataset.generator;
+    ordered block = ordered::object();
+    block["program"] = g.program;
+    block["engine"] = g.engine;
+    block["noise_sigma"] = g.noise_sigma;
+    block["noise_seed"] = g.noise_seed;
+    if (g.irregularity_seed) block["irregularity_seed"] = *g.irregularity_seed;
+    out["generator"] = std::move(block);
+  }
   return out;
 }
 
@@ -492,11 +562,11 @@ void RequireIrregularityCoverage(const Dataset& dataset,
                "lead_out = " << lead_out);
   const JsonPath at{dataset.file, "/irregularity"};
   const auto [need_lo, need_hi] = WheelSpan(dataset, lead_in, lead_out);
-  const std::string times = "t in [" + Number(0.0 - lead_in) + ", " +
-                            Number(dataset.record.duration() + lead_out) +
+  const std::string times = "t in [" + FormatNumber(0.0 - lead_in) + ", " +
+                            FormatNumber(dataset.record.duration() + lead_out) +
                             "] s";
   const std::string span =
-      "[" + Number(need_lo) + ", " + Number(need_hi) + "] m";
+      "[" + FormatNumber(need_lo) + ", " + FormatNumber(need_hi) + "] m";
   if (!dataset.irregularity) {
     at.Fail(purpose +
             " needs the rail irregularity, but the dataset has no "
@@ -513,15 +583,15 @@ void RequireIrregularityCoverage(const Dataset& dataset,
   const double short_end = need_hi - x_end;
   std::string shortfall;
   if (short_start > slack) {
-    shortfall += Number(short_start) + " m short at the start";
+    shortfall += FormatNumber(short_start) + " m short at the start";
   }
   if (short_end > slack) {
-    shortfall += (shortfall.empty() ? "" : " and ") + Number(short_end) +
+    shortfall += (shortfall.empty() ? "" : " and ") + FormatNumber(short_end) +
                  " m short at the end";
   }
   if (shortfall.empty()) return;
-  at.Fail("the irregularity covers x = [" + Number(profile.x_start) + ", " +
-          Number(x_end) + "] m, but " + purpose +
+  at.Fail("the irregularity covers x = [" + FormatNumber(profile.x_start) +
+          ", " + FormatNumber(x_end) + "] m, but " + purpose +
           " needs the wheel positions x0 + v t + L_i for " + times +
           ", x = " + span + ": it is " + shortfall);
 }

@@ -14,6 +14,7 @@
 #define RAILID_IO_DATASET_JSON_H_
 
 #include <array>
+#include <cstdint>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -49,6 +50,17 @@ struct FitSettings {
   std::optional<std::array<double, 2>> band_hz;  ///< [f_lo, f_hi], 0 <= lo < hi
 };
 
+/// The optional "generator" block of a synthetic dataset: what made it,
+/// with every seed, so that anyone can make the same record again.
+struct GeneratorInfo {
+  std::string program;       ///< "identify simulate"
+  std::string engine;        ///< "exact" or "fe"
+  double noise_sigma = 0.0;  ///< standard deviation of the added noise [N]
+  uint64_t noise_seed = 0;   ///< seed of the noise
+  /// Seed of a generated irregularity (absent for a sampled profile).
+  std::optional<uint64_t> irregularity_seed;
+};
+
 struct Dataset {
   std::string file;         ///< where it was loaded from ("" if built)
   std::string description;  ///< free text
@@ -58,6 +70,7 @@ struct Dataset {
   /// Known true values of parameters (synthetic data), by paper name.
   std::vector<std::pair<std::string, double>> truth;
   std::optional<FitSettings> fit;
+  std::optional<GeneratorInfo> generator;
 };
 
 /// Reads and validates a dataset file. Besides structure, units and signs:

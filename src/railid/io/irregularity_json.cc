@@ -10,7 +10,6 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <optional>
@@ -233,30 +232,9 @@ JointsComponent ReadJoints(const json& d, const JsonPath& at) {
   return out;
 }
 
-ProfileComponent ReadProfileFile(const json& value,
-                                 const JsonPath& at,
-                                 const std::string& file) {
-  if (!value.is_string() || value.get_ref<const std::string&>().empty()) {
-    at.Fail(DescribeJsonValue(value) +
-            " is not a valid profile file: expected the path of a CSV file "
-            "x [m], r [m] (relative to the folder of this file)");
-  }
-  const std::filesystem::path name(value.get_ref<const std::string&>());
-  std::filesystem::path resolved = name;
-  if (name.is_relative()) {
-    resolved = std::filesystem::path(file).parent_path() / name;
-  }
-  const std::string path = resolved.string();
-  {
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(
-        std::fopen(path.c_str(), "rb"), &std::fclose);
-    if (!f) {
-      at.Fail(DescribeJsonValue(value) + ": cannot open the profile file " +
-              path + " (" + std::strerror(errno) +
-              "): expected a readable CSV file x [m], r [m]; relative paths "
-              "are taken from the folder of the irregularity file");
-    }
-  }
+ProfileComponent ReadProfileFile(const json& value, const JsonPath& at) {
+  const std::string path = ResolveReferencedFile(
+      value, at, "the profile file", "a readable CSV file x [m], r [m]");
   return LoadProfileCsv(path);
 }
 
@@ -296,7 +274,7 @@ IrregularityComponent ReadComponent(const json& c,
   if (kind == "harmonic") return ReadHarmonic(body, body_at);
   if (kind == "dip") return ReadDip(body, body_at);
   if (kind == "joints") return ReadJoints(body, body_at);
-  return ReadProfileFile(body, body_at, file);
+  return ReadProfileFile(body, body_at);
 }
 
 IrregularitySpec SpecFromJson(const json& j, const std::string& file) {

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <memory>
 #include <utility>
 
@@ -475,6 +476,31 @@ double ReadOptionalNumberMember(const json& object,
                                 double default_value) {
   if (!object.is_object() || !object.contains(key)) return default_value;
   return ReadNumber(object.at(key), at.Child(key), spec);
+}
+
+std::string ResolveReferencedFile(const json& value,
+                                  const JsonPath& at,
+                                  const std::string& what,
+                                  const std::string& expected) {
+  if (!value.is_string() || value.get_ref<const std::string&>().empty()) {
+    at.Fail(DescribeJsonValue(value) + " is not a valid name of " + what +
+            ": expected the path of " + expected +
+            " (relative to the folder of this file)");
+  }
+  const std::filesystem::path name(value.get_ref<const std::string&>());
+  const std::string path =
+      (name.is_relative() ? std::filesystem::path(at.file).parent_path() / name
+                          : name)
+          .lexically_normal()
+          .string();
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(
+      std::fopen(path.c_str(), "rb"), &std::fclose);
+  if (!f) {
+    at.Fail(DescribeJsonValue(value) + ": cannot open " + what + " " + path +
+            " (" + std::strerror(errno) + "): expected " + expected +
+            "; relative paths are taken from the folder of this file");
+  }
+  return path;
 }
 
 }  // namespace railid

@@ -121,6 +121,16 @@ double ReadOptionalNumberMember(const nlohmann::json& object,
                                 const NumberSpec& spec,
                                 double default_value);
 
+/// The path of a file that the file `at.file` names in the string `value`
+/// (relative names are taken from the folder of `at.file`). A value that is
+/// not a non-empty string, or names a file that cannot be opened, is an
+/// InputError at `at`; `what` names the file ("the parameter file") and
+/// `expected` says what it should be ("a railid parameter set (JSON)").
+std::string ResolveReferencedFile(const nlohmann::json& value,
+                                  const JsonPath& at,
+                                  const std::string& what,
+                                  const std::string& expected);
+
 }  // namespace railid
 
 #endif  // RAILID_IO_JSON_INPUT_H_

@@ -8,6 +8,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 
 namespace railid {
 namespace {
@@ -78,12 +79,6 @@ std::vector<KeySpec> TopLevelKeys() {
 
 // Six significant digits: enough to see by how much a check failed, and free
 // of the rounding noise of computed values (0.08000000000000007).
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-
 // `text` with every pointer in it (a '/' at the start or after a space)
 // prefixed by `base`.
 std::string Rebased(const std::string& text, const std::string& base) {
@@ -104,11 +99,13 @@ void CheckBogiesDoNotOverlap(const Parameters<double>& p,
   const DerivedQuantities<double> d = Derive(p);
   const JsonPath l5 = root.Child("vehicle").Child("l5");
   const JsonPath l6 = root.Child("vehicle").Child("l6");
-  l5.Fail("the bogies overlap: " + l5.pointer + " + " + l6.pointer + " = " +
-          Number(span) + " m must be greater than (l1 + l2 + l3 + l4) / 2 = " +
-          Number(half_wheelbases) +
-          " m, so that wheelset 2 (contact offset L2 = " + Number(d.L[1]) +
-          " m) stays ahead of wheelset 3 (L3 = " + Number(d.L[2]) + " m)");
+  l5.Fail(
+      "the bogies overlap: " + l5.pointer + " + " + l6.pointer + " = " +
+      FormatNumber(span) +
+      " m must be greater than (l1 + l2 + l3 + l4) / 2 = " +
+      FormatNumber(half_wheelbases) +
+      " m, so that wheelset 2 (contact offset L2 = " + FormatNumber(d.L[1]) +
+      " m) stays ahead of wheelset 3 (L3 = " + FormatNumber(d.L[2]) + " m)");
 }
 
 // Each value may be valid on its own while a product the model needs is not
@@ -184,7 +181,7 @@ void CheckDerivedQuantitiesRepresentable(const Parameters<double>& p,
     if (std::isfinite(q.value) && (q.value > 0.0 || q.may_be_zero)) continue;
     JsonPath{root.file, root.pointer + q.pointer}.Fail(
         Rebased(q.inputs, root.pointer) + " give a " + q.name + " of " +
-        Number(q.value) + " " + q.unit +
+        FormatNumber(q.value) + " " + q.unit +
         " (beyond the range of double precision): expected a finite, " +
         (q.may_be_zero ? "non-negative " : "positive ") + q.name);
   }

@@ -7,7 +7,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <set>
 #include <sstream>
 
@@ -364,10 +363,12 @@ Study StudyFromJson(const json& j, const std::string& file) {
     s.description =
         ReadString(j["description"], root.Child("description"), "a string");
   if (j["params"].is_string()) {
-    const std::filesystem::path base =
-        std::filesystem::path(file).parent_path();
     s.params = LoadParametersFile(
-        (base / j["params"].get<std::string>()).lexically_normal().string());
+        ResolveReferencedFile(j["params"],
+                              root.Child("params"),
+                              "the parameter file",
+                              "a railid parameter set (JSON, "
+                              "docs/parameters.md)"));
   } else {
     s.params = ParametersFromJson(j["params"], file, "/params");
   }

@@ -204,6 +204,14 @@ SimulationResult Simulate(const Parameters<double>& params,
   d.record.x0 = x0;
   d.record.contact_force = std::move(forces);
   d.irregularity = std::move(profile);
+  GeneratorInfo generator;
+  generator.program = "identify simulate";
+  generator.engine = fe ? "fe" : "exact";
+  generator.noise_sigma = out.noise_sigma;
+  generator.noise_seed = o.noise_seed;
+  if (const auto* spec = std::get_if<IrregularitySpec>(&irregularity))
+    generator.irregularity_seed = spec->seed;
+  d.generator = generator;
   const std::vector<std::string> truth =
       o.truth.empty() ? std::vector<std::string>{"s", "k", "sH", "kH"}
                       : o.truth;
