@@ -138,11 +138,9 @@ TEST(SweepCommand, OneAndTwoThreadsGiveTheSameDocument) {
                                      "-q"});
   ASSERT_EQ(one.exit_code, 0) << one.err;
   ASSERT_EQ(two.exit_code, 0) << two.err;
-  json a = json::parse(one.out), b = json::parse(two.out);
-  EXPECT_EQ(a["objective"].size(), 12u);
-  a.erase("time_s");
-  b.erase("time_s");
-  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_EQ(json::parse(one.out)["objective"].size(), 12u);
+  // Byte for byte: no timing or thread count in the document.
+  EXPECT_EQ(one.out, two.out);
 }
 
 TEST(DesignCommands, BadInputExitsTwoAndWritesNothing) {

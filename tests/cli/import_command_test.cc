@@ -113,11 +113,12 @@ TEST(IdentifyImport, RoundTripOfASimulatedDatasetIsExact) {
   EXPECT_EQ(imported.irregularity->values, original.irregularity->values);
   EXPECT_EQ(ParametersToJson(imported.params),
             ParametersToJson(original.params));
-  // The whole file: the original less its truth and fit blocks.
+  // The whole file: the original less its truth, fit and generator blocks.
   Dataset expected = original;
   expected.description = "round trip";
   expected.truth.clear();
   expected.fit.reset();
+  expected.generator.reset();
   EXPECT_EQ(ReadFile(dir.Path("d.json")),
             DatasetToJson(expected).dump() + "\n");
 }

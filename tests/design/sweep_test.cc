@@ -23,11 +23,8 @@ TEST(Sweep, OneAndTwoThreadsGiveIdenticalResults) {
   const SweepSummary parallel = Sweep(study, o);
   ASSERT_EQ(serial.points.size(), 20u);
   ASSERT_EQ(parallel.points.size(), 20u);
-  nlohmann::ordered_json a = SweepSummaryToJson(study, serial);
-  nlohmann::ordered_json b = SweepSummaryToJson(study, parallel);
-  a.erase("time_s");
-  b.erase("time_s");
-  EXPECT_EQ(a.dump(), b.dump());
+  EXPECT_EQ(SweepSummaryToJson(study, serial).dump(),
+            SweepSummaryToJson(study, parallel).dump());
   // Grid order: row-major, last axis fastest; values from the bounds.
   EXPECT_EQ(serial.points[1].x[1], FromUnit(study.variables[1], 1.0 / 3.0));
   EXPECT_EQ(serial.points[4].x[0], FromUnit(study.variables[0], 0.25));

@@ -78,6 +78,7 @@ Dataset FullDataset() {
   d.fit = FitSettings{{"sH", "s", "k"},
                       {{"s", {1e7, 1e9}}, {"sH", {1e8, 1e10}}},
                       std::array<double, 2>{2.0, 80.0}};
+  d.generator = GeneratorInfo{"identify simulate", "fe", 150.0, 11, 3};
   return d;
 }
 
@@ -124,6 +125,14 @@ void ExpectSameDataset(const Dataset& a, const Dataset& b) {
     EXPECT_EQ(a.fit->bounds, b.fit->bounds);
     EXPECT_EQ(a.fit->band_hz, b.fit->band_hz);
   }
+  ASSERT_EQ(a.generator.has_value(), b.generator.has_value());
+  if (a.generator) {
+    EXPECT_EQ(a.generator->program, b.generator->program);
+    EXPECT_EQ(a.generator->engine, b.generator->engine);
+    EXPECT_EQ(a.generator->noise_sigma, b.generator->noise_sigma);
+    EXPECT_EQ(a.generator->noise_seed, b.generator->noise_seed);
+    EXPECT_EQ(a.generator->irregularity_seed, b.generator->irregularity_seed);
+  }
 }
 
 TEST(DatasetToJson, RoundTripsExactlyThroughText) {
@@ -159,7 +168,8 @@ TEST(DatasetToJson, DocumentedKeyOrderAndOmittedBlocks) {
                                       "record",
                                       "irregularity",
                                       "truth",
-                                      "fit"}));
+                                      "fit",
+                                      "generator"}));
   keys.clear();
   const nlohmann::ordered_json minimal = DatasetToJson(MinimalDataset());
   for (const auto& item : minimal.items()) keys.push_back(item.key());
@@ -395,6 +405,30 @@ TEST(DatasetFromJson, EveryErrorPathNamesPointerValueAndUnit) {
        "/fit/band_hz/0",
        {"-1", "non-negative", "Hz"}},
       {"/fit/band_hz", 5, "/fit/band_hz", {"5", "Hz"}},
+      // kSampleRate = 200 Hz: nothing in the record above 100 Hz.
+      {"/fit/band_hz",
+       json::array({2, 100.5}),
+       "/fit/band_hz/1",
+       {"100.5 Hz is above the record's Nyquist frequency 100 Hz",
+        "/record/sample_rate 200 Hz"}},
+      {"/generator/engine",
+       "magic",
+       "/generator/engine",
+       {"\"magic\"", "\"exact\" or \"fe\""}},
+      {"/generator/noise_seed",
+       -3,
+       "/generator/noise_seed",
+       {"-3 is not a valid random seed", "non-negative integer"}},
+      {"/generator/noise_sigma",
+       -1,
+       "/generator/noise_sigma",
+       {"-1", "non-negative number in N"}},
+      {"/generator/program",
+       {},
+       "/generator/program",
+       {"missing key \"program\""},
+       true},
+      {"/generator/seed", 1, "/generator", {"unknown key \"seed\""}},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.pointer + " = " + c.value.dump());
