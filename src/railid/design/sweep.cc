@@ -1,13 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include "railid/design/sweep.h"
 
-#include <atomic>
 #include <chrono>
-#include <exception>
 #include <mutex>
-#include <thread>
 
 #include "railid/core/error.h"
+#include "railid/core/parallel_for.h"
 #include "railid/design/tune.h"
 
 namespace railid {
@@ -56,37 +54,18 @@ SweepSummary Sweep(const Study& study, const SweepOptions& options) {
     throw InputError("", "--grid", "more than 1e6 grid points");
   s.points.resize(total);
   const std::vector<double> start = StartingPoint(study);
-  std::atomic<int> next{0};
-  std::atomic<bool> failed{false};
   std::mutex mutex;
   int done = 0;
-  std::exception_ptr error;
-  const auto work = [&] {
-    for (;;) {
-      const int k = next.fetch_add(1);
-      if (k >= total || failed.load()) return;
-      std::vector<double> x = start;
-      x[s.axis_variable[0]] = s.values[0][k / n1];
-      if (n1 > 1) x[s.axis_variable[1]] = s.values[1][k % n1];
-      try {
-        s.points[k] = EvaluateCandidate(study, x);
-      } catch (...) {
-        const std::lock_guard<std::mutex> lock(mutex);
-        if (!error) error = std::current_exception();
-        failed = true;
-        return;
-      }
-      const std::lock_guard<std::mutex> lock(mutex);
-      ++done;
-      if (options.progress) options.progress(done, total);
-    }
-  };
-  const int threads = std::max(1, std::min(options.threads, total));
-  std::vector<std::thread> pool;
-  for (int t = 1; t < threads; ++t) pool.emplace_back(work);
-  work();
-  for (std::thread& t : pool) t.join();
-  if (error) std::rethrow_exception(error);
+  // Each point is stored at its grid index: the same document for any -j.
+  ParallelFor(total, options.threads, [&](int k) {
+    std::vector<double> x = start;
+    x[s.axis_variable[0]] = s.values[0][k / n1];
+    if (n1 > 1) x[s.axis_variable[1]] = s.values[1][k % n1];
+    s.points[k] = EvaluateCandidate(study, x);
+    const std::lock_guard<std::mutex> lock(mutex);
+    ++done;
+    if (options.progress) options.progress(done, total);
+  });
   for (int k = 0; k < total; ++k) {
     if (!s.points[k].ok) ++s.failed_points;
     if (s.best_index < 0 ||
