@@ -250,6 +250,23 @@ TEST(SampleIrregularity, ClipsBandBelowTwiceTheGridSpacingWithNote) {
   EXPECT_EQ(SampleIrregularity(Spec({c}, 9), 0.0, 0.01, 3000).values, p.values);
 }
 
+TEST(SampleIrregularity, UnsetBandIsTheSpectrumsOwn) {
+  // A component built in code without a band gets its spectrum's default
+  // band, not the German one (rail roughness: 3 mm - 0.5 m).
+  for (const IrregularitySpectrum s : {IrregularitySpectrum::kRailRoughness,
+                                       IrregularitySpectrum::kGermanLow,
+                                       IrregularitySpectrum::kFra4}) {
+    SpectrumComponent unset;
+    unset.spectrum = s;
+    unset.harmonics = 300;
+    SpectrumComponent given = unset;
+    DefaultWavelengthBand(s, &given.wavelength_min, &given.wavelength_max);
+    EXPECT_EQ(SampleIrregularity(Spec({unset}, 4), 0.0, 0.001, 2000).values,
+              SampleIrregularity(Spec({given}, 4), 0.0, 0.001, 2000).values)
+        << ToString(s);
+  }
+}
+
 TEST(SampleIrregularity, DropsWholeBandButKeepsSeedNumbering) {
   SpectrumComponent rough;
   rough.spectrum = IrregularitySpectrum::kRailRoughness;

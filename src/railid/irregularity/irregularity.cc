@@ -56,7 +56,7 @@ double GridPosition(double x_start, double dx, std::size_t j) {
   return x_start + dx * static_cast<double>(j);
 }
 
-void AddSpectrum(const SpectrumComponent& c,
+void AddSpectrum(SpectrumComponent c,
                  std::size_t index,
                  uint64_t seed,
                  double x_start,
@@ -64,6 +64,10 @@ void AddSpectrum(const SpectrumComponent& c,
                  std::size_t n,
                  std::vector<double>* values,
                  std::vector<std::string>* notes) {
+  double band_min = 0.0, band_max = 0.0;
+  DefaultWavelengthBand(c.spectrum, &band_min, &band_max);
+  if (std::isnan(c.wavelength_min)) c.wavelength_min = band_min;
+  if (std::isnan(c.wavelength_max)) c.wavelength_max = band_max;
   RequireNumber(index, "wavelength_min", c.wavelength_min, true, "m");
   RequireNumber(index, "wavelength_max", c.wavelength_max, true, "m");
   if (!(c.wavelength_min < c.wavelength_max)) {

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <variant>
 #include <vector>
@@ -38,10 +39,13 @@ double EvaluateProfile(const SampledProfile& profile, double x);
 /// A random profile with a PSD of spectra.h, restricted to a wavelength band.
 struct SpectrumComponent {
   IrregularitySpectrum spectrum = IrregularitySpectrum::kGermanLow;
-  double wavelength_min = 0.5;  ///< shortest wavelength [m]
-  double wavelength_max = 80.0;  ///< longest wavelength [m]
-  double scale = 1.0;            ///< multiplies the PSD (amplitude sqrt)
-  int harmonics = 2000;          ///< terms of the spectral sum
+  /// Shortest and longest wavelength [m]; NaN: the spectrum's own band
+  /// (DefaultWavelengthBand: 0.5-80 m German, 1.524-304.8 m FRA,
+  /// 3 mm-0.5 m rail roughness), so that no spectrum gets another's band.
+  double wavelength_min = std::numeric_limits<double>::quiet_NaN();
+  double wavelength_max = std::numeric_limits<double>::quiet_NaN();
+  double scale = 1.0;    ///< multiplies the PSD (amplitude sqrt)
+  int harmonics = 2000;  ///< terms of the spectral sum
 };
 
 /// r(x) = amplitude cos(2 pi x / wavelength + phase).
@@ -71,9 +75,9 @@ struct JointsComponent {
 /// A measured profile (linear between its points); zero outside unless the
 /// sample grid must be covered (SampleIrregularity reports a shortfall).
 struct ProfileComponent {
-  std::string file;          ///< where it came from (for messages)
-  std::vector<double> x;     ///< strictly increasing positions [m]
-  std::vector<double> r;     ///< irregularity at x [m]
+  std::string file;       ///< where it came from (for messages)
+  std::vector<double> x;  ///< strictly increasing positions [m]
+  std::vector<double> r;  ///< irregularity at x [m]
 };
 
 using IrregularityComponent = std::variant<SpectrumComponent,
