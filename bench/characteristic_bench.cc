@@ -14,11 +14,8 @@
 namespace railid {
 namespace {
 
-// bench/CMakeLists.txt defines no RAILID_SOURCE_DIR; CMake passes absolute
-// source paths, so the data set is found next to this file.
 std::string DataSet(const std::string& name) {
-  const std::string here = __FILE__;
-  return here.substr(0, here.rfind("/bench/")) + "/datasets/params/" + name;
+  return RAILID_SOURCE_DIR "/datasets/params/" + name;
 }
 
 const CoupledModel& Model() {
