@@ -522,6 +522,42 @@ INSTANTIATE_TEST_SUITE_P(AllCommands,
                          ::testing::ValuesIn(Cases()),
                          [](const auto& info) { return info.param.name; });
 
+// --out naming one of the command's own inputs is refused before any work,
+// and the input stays as it was.
+TEST(OutFile, NeverOverwritesAnInput) {
+  const TempDir dir("railid_malformed");
+  const std::string params = dir.File("p.json", ReadFile(kParams));
+  const std::string irregularity = dir.File("i.json", ReadFile(kIrregularity));
+  const std::string dataset = dir.File("d.json", DatasetText());
+  const std::string study = dir.File(
+      "s.json", Study([&](ordered_json& j) { j["params"] = "p.json"; })());
+  const std::string forces = dir.File("f.csv", kGoodCsv);
+  const std::vector<std::pair<std::string, std::vector<std::string>>> runs = {
+      {dataset, {"fit", dataset}},
+      {params,
+       {"simulate", "--params", params, "--irregularity", irregularity}},
+      {irregularity,
+       {"simulate", "--params", params, "--irregularity", irregularity}},
+      {study, {"tune", study}},
+      {study, {"sweep", study, "--grid", "primary_k=2"}},
+      {params, {"modes", "--params", params}},
+      {params, {"frf", "--params", params, "--freq", "3"}},
+      {forces, Import(forces)},
+  };
+  const std::map<std::string, std::string> before = Snapshot(dir);
+  for (const auto& [input, args] : runs) {
+    SCOPED_TRACE(args[0] + " --out " + input);
+    std::vector<std::string> with_out = args;
+    with_out.insert(with_out.begin() + 1, {"--out", input});
+    const RunResult r = RunIdentify(with_out, dir.path());
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.out, "");
+    EXPECT_THAT(r.err, StartsWith("identify: error: "));
+    EXPECT_THAT(r.err, HasSubstr("--out: refusing to overwrite input file"));
+    EXPECT_EQ(Snapshot(dir), before);
+  }
+}
+
 TEST(MalformedInputTable, HasAtLeastFortyCasesOverEveryCommand) {
   const std::vector<Case> cases = Cases();
   EXPECT_GE(cases.size(), 40u);
