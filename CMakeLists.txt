@@ -5,6 +5,7 @@ project(railid VERSION 0.1.0 DESCRIPTION "Hybrid vehicle-track model: exact movi
 option(RAILID_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(RAILID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(RAILID_WERROR "Treat compiler warnings as errors" OFF)
+option(RAILID_WITH_MPI "Distributed runs with MPI (identify batch --mpi; needs OpenMPI)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -23,6 +24,10 @@ find_package(NLopt 2.7 CONFIG REQUIRED
   PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
 if(NOT TARGET NLopt::nlopt_cxx)
   message(FATAL_ERROR "NLopt's C++ build (NLopt::nlopt_cxx, Debian libnlopt-cxx-dev) is required")
+endif()
+# Only looked for when asked: the default build needs no MPI installed.
+if(RAILID_WITH_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
 add_library(railid_warnings INTERFACE)

@@ -4,7 +4,6 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -13,133 +12,37 @@
 #include <string>
 #include <vector>
 
+#include "fit_options.h"
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/identification/fit.h"
+#include "railid/identification/fit_input.h"
 #include "railid/identification/fit_json.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/dataset_json.h"
-#include "railid/io/params_json.h"
 
 namespace railid::cli {
 namespace {
 
 struct Options {
   std::string dataset_path;
-  std::vector<std::string> free;
-  std::string method;  // "" = automatic
-  std::vector<double> band;
-  std::string loss = "none";
-  std::string algorithm = "direct_l";
-  int evaluations = 400;
-  uint64_t seed = 1;
-  double sleeper_spacing = 0.6;
-  std::vector<std::string> bounds;
-  std::vector<std::string> start;
+  FitArguments fit;
   std::string out_path;
   std::string plot_dir;
   bool verbose = false;
   bool quiet = false;
 };
 
-// "s=1e7:1e9" -> ("s", {1e7, 1e9}).
-std::pair<std::string, std::array<double, 2>> ParseBound(
-    const std::string& text) {
-  const std::size_t eq = text.find('='), colon = text.find(':');
-  const auto fail = [&] {
-    throw InputError("",
-                     "--bounds",
-                     "\"" + text +
-                         "\": expected NAME=LOWER:UPPER in the parameter's SI "
-                         "unit, e.g. s=1e7:1e9");
-  };
-  if (eq == std::string::npos || colon == std::string::npos || colon < eq)
-    fail();
-  std::array<double, 2> b{};
-  try {
-    std::size_t used = 0;
-    const std::string lo = text.substr(eq + 1, colon - eq - 1);
-    const std::string hi = text.substr(colon + 1);
-    b[0] = std::stod(lo, &used);
-    if (used != lo.size()) fail();
-    b[1] = std::stod(hi, &used);
-    if (used != hi.size()) fail();
-  } catch (const std::logic_error&) {
-    fail();
-  }
-  return {text.substr(0, eq), b};
-}
-
 void Run(const Options& a) {
   CheckOutputPath(a.out_path, {a.dataset_path});
-  FitOptions o;
-  o.free = a.free;
-  if (a.method == "local") {
-    o.method = FitMethod::kLocal;
-  } else if (a.method == "global") {
-    o.method = FitMethod::kGlobal;
-  } else if (!a.method.empty()) {
-    throw InputError(
-        "", "--method", "\"" + a.method + "\": expected local or global");
-  }
-  if (!a.band.empty()) {
-    if (a.band.size() != 2 || !(a.band[0] >= 0.0 && a.band[0] < a.band[1]))
-      throw InputError(
-          "", "--band", "expected F_LO,F_HI in Hz with 0 <= F_LO < F_HI");
-    o.band_hz = std::array<double, 2>{a.band[0], a.band[1]};
-  }
-  if (a.loss == "none") {
-    o.loss = FitLoss::kNone;
-  } else if (a.loss == "huber") {
-    o.loss = FitLoss::kHuber;
-  } else if (a.loss == "cauchy") {
-    o.loss = FitLoss::kCauchy;
-  } else {
-    throw InputError(
-        "", "--loss", "\"" + a.loss + "\": expected none, huber or cauchy");
-  }
-  const std::vector<std::pair<std::string, GlobalAlgorithm>> algorithms = {
-      {"direct_l", GlobalAlgorithm::kDirectL},
-      {"crs2_lm", GlobalAlgorithm::kCrs2Lm},
-      {"mlsl_lds", GlobalAlgorithm::kMlslLds},
-      {"isres", GlobalAlgorithm::kIsres}};
-  bool known = false;
-  for (const auto& [name, value] : algorithms) {
-    if (name == a.algorithm) {
-      o.algorithm = value;
-      known = true;
-    }
-  }
-  if (!known) {
-    throw InputError("",
-                     "--algorithm",
-                     "\"" + a.algorithm +
-                         "\": expected direct_l, crs2_lm, mlsl_lds or isres");
-  }
-  if (a.evaluations < 1 || a.evaluations > 1000000)
-    throw InputError("", "--evaluations", "expected 1..1e6 evaluations");
-  o.global_evaluations = a.evaluations;
-  o.seed = a.seed;
-  if (!(a.sleeper_spacing >= 0.0) || !std::isfinite(a.sleeper_spacing)) {
-    throw InputError("",
-                     "--sleeper-spacing",
-                     std::to_string(a.sleeper_spacing) +
-                         " m: expected a spacing >= 0 m (0: no line test)");
-  }
-  o.model_check.sleeper_spacing = a.sleeper_spacing;
-  for (const std::string& b : a.bounds) o.bounds.push_back(ParseBound(b));
+  FitOptions o = ToFitOptions(a.fit);
   const bool progress = !a.quiet && (a.verbose || ::isatty(2));
   if (progress) {
     o.progress = [](const std::string& line) {
       std::cerr << "identify fit: " << line << "\n";
     };
   }
-  Dataset dataset = LoadDatasetFile(a.dataset_path);
-  dataset.params = ApplyParameterOverrides(dataset.params, a.start, "--start");
-  const std::string capability = DescribeDatasetCapabilities(dataset);
-  if (!dataset.irregularity) {
-    throw InputError(a.dataset_path, "/irregularity", capability);
-  }
+  const Dataset dataset = LoadFitDataset(a.dataset_path, a.fit.start);
   CheckFitInputs(dataset, o);  // before the first line on stderr
   if (!a.quiet) {
     std::fprintf(
@@ -221,42 +124,7 @@ void AddFitCommand(CLI::App& app) {
   cmd->add_option("dataset", a->dataset_path, "Dataset file (JSON)")
       ->required()
       ->type_name("DATASET");
-  cmd->add_option(
-         "--free", a->free, "Parameters to fit (paper names), e.g. s,k,sH,kH")
-      ->delimiter(',');
-  cmd->add_option(
-      "--method",
-      a->method,
-      "local (Ceres) or global (NLopt, then Ceres); default: global "
-      "when the dataset bounds every free parameter");
-  cmd->add_option("--band", a->band, "Residual band F_LO,F_HI [Hz]")
-      ->delimiter(',');
-  cmd->add_option("--loss", a->loss, "none, huber or cauchy")
-      ->capture_default_str();
-  cmd->add_option("--algorithm",
-                  a->algorithm,
-                  "Global search: direct_l, crs2_lm, mlsl_lds, isres")
-      ->capture_default_str();
-  cmd->add_option(
-         "--evaluations", a->evaluations, "Budget of the global search")
-      ->capture_default_str();
-  cmd->add_option("--seed", a->seed, "Seed of stochastic global algorithms")
-      ->capture_default_str();
-  cmd->add_option("--bounds",
-                  a->bounds,
-                  "Bounds NAME=LOWER:UPPER[,...] in SI units (override the "
-                  "dataset's and the built-in ones)")
-      ->delimiter(',');
-  cmd->add_option(
-         "--start",
-         a->start,
-         "Initial values NAME=VALUE[,...] (default: the dataset's params)")
-      ->delimiter(',');
-  cmd->add_option("--sleeper-spacing",
-                  a->sleeper_spacing,
-                  "Sleeper spacing a of the residual's line test at n v / a "
-                  "[m]; 0: no line test")
-      ->capture_default_str();
+  AddFitArguments(*cmd, a->fit);
   cmd->add_option("--out", a->out_path, "Write the result to FILE (atomically)")
       ->type_name("FILE");
   cmd->add_option("--plot", a->plot_dir, "Write fit.json and PNG plots to DIR")

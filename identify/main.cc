@@ -8,6 +8,7 @@
 #include <iostream>
 #include <string>
 
+#include "batch_command.h"
 #include "fit_command.h"
 #include "frf_command.h"
 #include "import_command.h"
@@ -49,6 +50,7 @@ int main(int argc, char** argv) {
     railid::cli::AddFrfCommand(app);
     railid::cli::AddSimulateCommand(app);
     railid::cli::AddFitCommand(app);
+    railid::cli::AddBatchCommand(app);
     railid::cli::AddImportCommand(app);
     railid::cli::AddTuneCommand(app);
     railid::cli::AddSweepCommand(app);

@@ -4,6 +4,10 @@
 # helpers live in testing/test_util.h (this folder is on the include path).
 include(GoogleTest)
 file(GLOB_RECURSE RAILID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# *_mpi_test.cc run `mpirun ... identify --mpi`: only in the MPI build.
+if(NOT RAILID_WITH_MPI)
+  list(FILTER RAILID_TEST_SOURCES EXCLUDE REGEX "_mpi_test\\.cc$")
+endif()
 foreach(source ${RAILID_TEST_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
@@ -17,6 +21,23 @@ foreach(source ${RAILID_TEST_SOURCES})
   # The tests' own code is not what they time (benchmarks do that); at -O1
   # the template instantiations in them compile in about half the time.
   target_compile_options(${name} PRIVATE -O1)
+  # The distributed tests (and only they: the others keep their compiled
+  # objects in an MPI build) see RAILID_WITH_MPI and mpirun's path.
+  if(RAILID_WITH_MPI AND name MATCHES "^(task_map|batch|mpi)")
+    target_link_libraries(${name} PRIVATE railid::mpi)
+    target_compile_definitions(${name} PRIVATE
+      RAILID_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+  endif()
+  if(RAILID_WITH_MPI AND name STREQUAL "mpi_map_mpi_test")
+    target_compile_definitions(${name} PRIVATE
+      RAILID_MPI_PROBE_PATH="$<TARGET_FILE:mpi_map_probe>")
+    add_dependencies(${name} mpi_map_probe)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+# The program mpi_map_mpi_test runs under mpirun.
+if(RAILID_WITH_MPI)
+  add_executable(mpi_map_probe ${CMAKE_CURRENT_SOURCE_DIR}/distributed/mpi_map_probe.cc)
+  target_link_libraries(mpi_map_probe PRIVATE railid::mpi railid_warnings)
+endif()

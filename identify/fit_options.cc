@@ -1,0 +1,142 @@
+// SPDX-License-Identifier: MIT
+#include "fit_options.h"
+
+#include <CLI/CLI.hpp>
+#include <array>
+#include <cmath>
+#include <stdexcept>
+#include <utility>
+
+#include "railid/core/error.h"
+
+namespace railid::cli {
+namespace {
+
+// "s=1e7:1e9" -> ("s", {1e7, 1e9}).
+std::pair<std::string, std::array<double, 2>> ParseBound(
+    const std::string& text) {
+  const std::size_t eq = text.find('='), colon = text.find(':');
+  const auto fail = [&] {
+    throw InputError("",
+                     "--bounds",
+                     "\"" + text +
+                         "\": expected NAME=LOWER:UPPER in the parameter's SI "
+                         "unit, e.g. s=1e7:1e9");
+  };
+  if (eq == std::string::npos || colon == std::string::npos || colon < eq)
+    fail();
+  std::array<double, 2> b{};
+  try {
+    std::size_t used = 0;
+    const std::string lo = text.substr(eq + 1, colon - eq - 1);
+    const std::string hi = text.substr(colon + 1);
+    b[0] = std::stod(lo, &used);
+    if (used != lo.size()) fail();
+    b[1] = std::stod(hi, &used);
+    if (used != hi.size()) fail();
+  } catch (const std::logic_error&) {
+    fail();
+  }
+  return {text.substr(0, eq), b};
+}
+
+}  // namespace
+
+void AddFitArguments(CLI::App& cmd, FitArguments& a) {
+  cmd.add_option(
+         "--free", a.free, "Parameters to fit (paper names), e.g. s,k,sH,kH")
+      ->delimiter(',');
+  cmd.add_option("--method",
+                 a.method,
+                 "local (Ceres) or global (NLopt, then Ceres); default: global "
+                 "when the dataset bounds every free parameter");
+  cmd.add_option("--band", a.band, "Residual band F_LO,F_HI [Hz]")
+      ->delimiter(',');
+  cmd.add_option("--loss", a.loss, "none, huber or cauchy")
+      ->capture_default_str();
+  cmd.add_option("--algorithm",
+                 a.algorithm,
+                 "Global search: direct_l, crs2_lm, mlsl_lds, isres")
+      ->capture_default_str();
+  cmd.add_option("--evaluations", a.evaluations, "Budget of the global search")
+      ->capture_default_str();
+  cmd.add_option("--seed", a.seed, "Seed of stochastic global algorithms")
+      ->capture_default_str();
+  cmd.add_option("--bounds",
+                 a.bounds,
+                 "Bounds NAME=LOWER:UPPER[,...] in SI units (override the "
+                 "dataset's and the built-in ones)")
+      ->delimiter(',');
+  cmd.add_option(
+         "--start",
+         a.start,
+         "Initial values NAME=VALUE[,...] (default: the dataset's params)")
+      ->delimiter(',');
+  cmd.add_option("--sleeper-spacing",
+                 a.sleeper_spacing,
+                 "Sleeper spacing a of the residual's line test at n v / a "
+                 "[m]; 0: no line test")
+      ->capture_default_str();
+}
+
+FitOptions ToFitOptions(const FitArguments& a) {
+  FitOptions o;
+  o.free = a.free;
+  if (a.method == "local") {
+    o.method = FitMethod::kLocal;
+  } else if (a.method == "global") {
+    o.method = FitMethod::kGlobal;
+  } else if (!a.method.empty()) {
+    throw InputError(
+        "", "--method", "\"" + a.method + "\": expected local or global");
+  }
+  if (!a.band.empty()) {
+    if (a.band.size() != 2 || !(a.band[0] >= 0.0 && a.band[0] < a.band[1]))
+      throw InputError(
+          "", "--band", "expected F_LO,F_HI in Hz with 0 <= F_LO < F_HI");
+    o.band_hz = std::array<double, 2>{a.band[0], a.band[1]};
+  }
+  if (a.loss == "none") {
+    o.loss = FitLoss::kNone;
+  } else if (a.loss == "huber") {
+    o.loss = FitLoss::kHuber;
+  } else if (a.loss == "cauchy") {
+    o.loss = FitLoss::kCauchy;
+  } else {
+    throw InputError(
+        "", "--loss", "\"" + a.loss + "\": expected none, huber or cauchy");
+  }
+  const std::vector<std::pair<std::string, GlobalAlgorithm>> algorithms = {
+      {"direct_l", GlobalAlgorithm::kDirectL},
+      {"crs2_lm", GlobalAlgorithm::kCrs2Lm},
+      {"mlsl_lds", GlobalAlgorithm::kMlslLds},
+      {"isres", GlobalAlgorithm::kIsres}};
+  bool known = false;
+  for (const auto& [name, value] : algorithms) {
+    if (name == a.algorithm) {
+      o.algorithm = value;
+      known = true;
+    }
+  }
+  if (!known) {
+    throw InputError("",
+                     "--algorithm",
+                     "\"" + a.algorithm +
+                         "\": expected direct_l, crs2_lm, mlsl_lds or isres");
+  }
+  if (a.evaluations < 1 || a.evaluations > 1000000)
+    throw InputError("", "--evaluations", "expected 1..1e6 evaluations");
+  o.global_evaluations = a.evaluations;
+  o.seed = a.seed;
+  if (!(a.sleeper_spacing >= 0.0) || !std::isfinite(a.sleeper_spacing)) {
+    throw InputError("",
+                     "--sleeper-spacing",
+                     std::to_string(a.sleeper_spacing) +
+                         " m: expected a spacing >= 0 m (0: no line test)");
+  }
+  o.model_check.sleeper_spacing = a.sleeper_spacing;
+  for (const std::string& b : a.bounds) o.bounds.push_back(ParseBound(b));
+  return o;
+}
+
+}  // namespace railid::cli

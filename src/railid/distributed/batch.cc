@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: MIT
+#include "railid/distributed/batch.h"
+
+#include <ceres/types.h>
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <map>
+
+#include "railid/core/check.h"
+#include "railid/core/error.h"
+#include "railid/identification/fit_input.h"
+#include "railid/identification/fit_json.h"
+#include "railid/io/atomic_file.h"
+#include "railid/io/json_input.h"
+
+namespace railid {
+namespace {
+
+namespace fs = std::filesystem;
+
+constexpr const char* kSummaryFile = "batch.json";
+
+std::string Trim(const std::string& s) {
+  const std::size_t begin = s.find_first_not_of(" \t\r");
+  if (begin == std::string::npos) return "";
+  const std::size_t end = s.find_last_not_of(" \t\r");
+  return s.substr(begin, end - begin + 1);
+}
+
+std::string LineWhere(int line) { return "line " + std::to_string(line); }
+
+std::string OutputPath(const BatchPlan& plan, const std::string& name) {
+  return (fs::path(plan.out_dir) / name).string();
+}
+
+}  // namespace
+
+BatchPlan PlanBatch(const std::string& list_file,
+                    const std::string& out_dir,
+                    const std::vector<std::string>& start) {
+  BatchPlan plan;
+  plan.list_file = list_file;
+  plan.out_dir = out_dir;
+  plan.start = start;
+  std::ifstream in(list_file);
+  if (!in) {
+    throw InputError(
+        list_file,
+        "",
+        std::string("cannot read the dataset list: ") + std::strerror(errno));
+  }
+  const fs::path folder = fs::path(list_file).parent_path();
+  std::map<std::string, int> stem_lines;
+  std::string text;
+  for (int line = 1; std::getline(in, text); ++line) {
+    const std::string listed = Trim(text);
+    if (listed.empty() || listed[0] == '#') continue;
+    BatchEntry entry;
+    entry.line = line;
+    entry.dataset = (folder / listed).lexically_normal().string();
+    const std::string stem = fs::path(listed).stem().string();
+    entry.output = stem + ".fit.json";
+    const auto [previous, inserted] = stem_lines.emplace(stem, line);
+    if (!inserted) {
+      throw InputError(list_file,
+                       LineWhere(line),
+                       "dataset \"" + listed + "\" has the file stem \"" +
+                           stem + "\" of the dataset on line " +
+                           std::to_string(previous->second) +
+                           ": both would write " + entry.output +
+                           " (expected distinct file names)");
+    }
+    std::error_code error;
+    if (!fs::is_regular_file(entry.dataset, error)) {
+      throw InputError(list_file,
+                       LineWhere(line),
+                       "dataset \"" + listed + "\" (" + entry.dataset +
+                           ") is not a readable file: expected the path of a "
+                           "railid-dataset/1 file, relative to the list's "
+                           "folder or absolute");
+    }
+    try {
+      LoadFitDataset(entry.dataset, start);
+    } catch (const InputError& e) {
+      throw InputError(e.file(),
+                       e.where(),
+                       e.detail() + " (dataset on line " +
+                           std::to_string(line) + " of " + list_file + ")");
+    }
+    plan.entries.push_back(entry);
+  }
+  if (in.bad()) {
+    throw InputError(list_file, "", "read error in the dataset list");
+  }
+  if (plan.entries.empty()) {
+    throw InputError(list_file,
+                     "",
+                     "no datasets: expected one dataset path per line "
+                     "(blank lines and '#' comment lines are skipped)");
+  }
+  std::error_code error;
+  if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
+    throw InputError(
+        "",
+        "--out",
+        out_dir + " exists and is not a folder: expected a folder");
+  }
+  std::vector<std::string> inputs = {list_file};
+  for (const BatchEntry& e : plan.entries) inputs.push_back(e.dataset);
+  for (const BatchEntry& e : plan.entries)
+    CheckOutputIsNotAnInput(OutputPath(plan, e.output), inputs, "--out");
+  CheckOutputIsNotAnInput(OutputPath(plan, kSummaryFile), inputs, "--out");
+  return plan;
+}
+
+// The termination string starts with the type's name (fit.cc).
+std::string FitStatus(const std::string& termination) {
+  const auto starts = [&](ceres::TerminationType type) {
+    const std::string name = ceres::TerminationTypeToString(type);
+    return termination.compare(0, name.size() + 1, name + ":") == 0;
+  };
+  if (starts(ceres::CONVERGENCE)) return "converged";
+  if (starts(ceres::NO_CONVERGENCE)) return "not converged";
+  return "failed";
+}
+
+std::string BatchPlanToJson(const BatchPlan& plan) {
+  nlohmann::ordered_json j;
+  j["list_file"] = plan.list_file;
+  j["out_dir"] = plan.out_dir;
+  j["start"] = plan.start;
+  j["entries"] = nlohmann::ordered_json::array();
+  for (const BatchEntry& e : plan.entries) {
+    j["entries"].push_back(
+        {{"dataset", e.dataset}, {"line", e.line}, {"output", e.output}});
+  }
+  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
+BatchPlan BatchPlanFromJson(const std::string& text) {
+  const nlohmann::json j = ParseJsonText(text, "batch plan");
+  BatchPlan plan;
+  plan.list_file = j.at("list_file").get<std::string>();
+  plan.out_dir = j.at("out_dir").get<std::string>();
+  plan.start = j.at("start").get<std::vector<std::string>>();
+  for (const nlohmann::json& e : j.at("entries")) {
+    BatchEntry entry;
+    entry.dataset = e.at("dataset").get<std::string>();
+    entry.line = e.at("line").get<int>();
+    entry.output = e.at("output").get<std::string>();
+    plan.entries.push_back(entry);
+  }
+  return plan;
+}
+
+std::string FitBatchEntry(const BatchPlan& plan,
+                          int k,
+                          const FitOptions& options) {
+  RAILID_CHECK(k >= 0 && k < static_cast<int>(plan.entries.size()),
+               "entry " << k);
+  const Dataset dataset = LoadFitDataset(plan.entries[k].dataset, plan.start);
+  const FitSummary summary = Fit(dataset, options);
+  return FitSummaryToJson(summary, dataset).dump(2) + "\n";
+}
+
+nlohmann::ordered_json BatchSummaryToJson(const BatchPlan& plan,
+                                          const std::vector<std::string>& fits,
+                                          uint64_t seed) {
+  using json = nlohmann::ordered_json;
+  RAILID_CHECK(
+      fits.size() == plan.entries.size(),
+      fits.size() << " results for " << plan.entries.size() << " datasets");
+  json datasets = json::array();
+  int converged = 0;
+  for (std::size_t k = 0; k < fits.size(); ++k) {
+    const nlohmann::json fit =
+        ParseJsonText(fits[k], OutputPath(plan, plan.entries[k].output));
+    const std::string termination = fit.at("termination").get<std::string>();
+    const std::string status = FitStatus(termination);
+    if (status == "converged") ++converged;
+    datasets.push_back(
+        {{"dataset", plan.entries[k].dataset},
+         {"line", plan.entries[k].line},
+         {"output", plan.entries[k].output},
+         {"status", status},
+         {"termination", termination},
+         {"method", fit.at("method").get<std::string>()},
+         {"model_check",
+          fit.at("model_check").at("verdict").get<std::string>()},
+         {"seed", seed}});
+  }
+  json out;
+  out["format"] = kBatchFormat;
+  out["list"] = plan.list_file;
+  out["count"] = fits.size();
+  out["converged"] = converged;
+  out["datasets"] = datasets;
+  return out;
+}
+
+void WriteBatch(const BatchPlan& plan,
+                const std::vector<std::string>& fits,
+                const nlohmann::ordered_json& summary) {
+  RAILID_CHECK(
+      fits.size() == plan.entries.size(),
+      fits.size() << " results for " << plan.entries.size() << " datasets");
+  std::error_code error;
+  fs::create_directories(plan.out_dir, error);
+  if (error) {
+    throw InputError(
+        "",
+        "--out",
+        "cannot create the folder " + plan.out_dir + ": " + error.message());
+  }
+  for (std::size_t k = 0; k < fits.size(); ++k)
+    WriteFileAtomically(OutputPath(plan, plan.entries[k].output), fits[k]);
+  // Last, so that its presence says the batch is complete.
+  WriteFileAtomically(OutputPath(plan, kSummaryFile), summary.dump(2) + "\n");
+}
+
+}  // namespace railid
