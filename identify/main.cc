@@ -12,6 +12,7 @@
 #include "fit_command.h"
 #include "frf_command.h"
 #include "import_command.h"
+#include "profile_command.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "simulate_command.h"
@@ -51,6 +52,7 @@ int main(int argc, char** argv) {
     railid::cli::AddSimulateCommand(app);
     railid::cli::AddFitCommand(app);
     railid::cli::AddBatchCommand(app);
+    railid::cli::AddProfileCommand(app);
     railid::cli::AddImportCommand(app);
     railid::cli::AddTuneCommand(app);
     railid::cli::AddSweepCommand(app);

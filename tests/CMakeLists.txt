@@ -23,7 +23,7 @@ foreach(source ${RAILID_TEST_SOURCES})
   target_compile_options(${name} PRIVATE -O1)
   # The distributed tests (and only they: the others keep their compiled
   # objects in an MPI build) see RAILID_WITH_MPI and mpirun's path.
-  if(RAILID_WITH_MPI AND name MATCHES "^(task_map|batch|mpi)")
+  if(RAILID_WITH_MPI AND name MATCHES "^(task_map|batch|mpi)|_mpi_test$")
     target_link_libraries(${name} PRIVATE railid::mpi)
     target_compile_definitions(${name} PRIVATE
       RAILID_MPIEXEC="${MPIEXEC_EXECUTABLE}")

@@ -294,6 +294,26 @@ TEST(DatasetFromJson, ChannelsOfUnequalLength) {
                     HasSubstr("equal lengths")));
 }
 
+TEST(DatasetFromJson, NullSamplesAreNaNOnlyWhenAllowed) {
+  json j = AsInput(MinimalDataset());
+  j["record"]["contact_force"][1][7] = nullptr;
+  const InputError e = CatchInputError([&] { DatasetFromJson(j, "n.json"); });
+  EXPECT_EQ(e.where(), "/record/contact_force/1/7");
+  EXPECT_THAT(e.detail(),
+              HasSubstr("null is not a valid wheel 2 contact force"));
+  DatasetLoadOptions allow;
+  allow.allow_missing_samples = true;
+  const Dataset d = DatasetFromJson(j, "n.json", allow);
+  EXPECT_TRUE(std::isnan(d.record.contact_force[1][7]));
+  EXPECT_EQ(d.record.contact_force[1][6],
+            MinimalDataset().record.contact_force[1][6]);
+  // Other non-numbers stay errors.
+  j["record"]["contact_force"][1][7] = "x";
+  EXPECT_EQ(
+      CatchInputError([&] { DatasetFromJson(j, "n.json", allow); }).where(),
+      "/record/contact_force/1/7");
+}
+
 struct BadCase {
   std::string pointer;  // set (or removed when `remove`)
   json value;

@@ -245,8 +245,9 @@ FitSetup ResolveFitSetup(const Dataset& dataset, const FitOptions& options) {
 
 }  // namespace
 
-void CheckFitInputs(const Dataset& dataset, const FitOptions& options) {
-  ResolveFitSetup(dataset, options);
+std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
+                                          const FitOptions& options) {
+  return ResolveFitSetup(dataset, options).free;
 }
 
 FitSummary Fit(const Dataset& dataset, const FitOptions& options) {

@@ -93,8 +93,10 @@ struct FitSummary {
 };
 
 /// Checks the free names, bounds and band of a fit of `dataset` without
-/// evaluating the model: the InputErrors Fit would raise for them.
-void CheckFitInputs(const Dataset& dataset, const FitOptions& options);
+/// evaluating the model (the InputErrors Fit would raise for them) and
+/// returns the free set as Fit resolves it.
+std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
+                                          const FitOptions& options);
 
 /// Fits `dataset`. Bad names, bounds, bands or datasets are InputErrors
 /// (`free_where` names where the free list came from: "--free" or

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -152,7 +153,9 @@ void ReadFormat(const json& j, const JsonPath& root) {
   }
 }
 
-ForceRecord ReadRecord(const json& j, const JsonPath& at) {
+ForceRecord ReadRecord(const json& j,
+                       const JsonPath& at,
+                       bool allow_missing_samples) {
   ReadObjectKeys(
       j,
       at,
@@ -198,6 +201,10 @@ ForceRecord ReadRecord(const json& j, const JsonPath& at) {
       // Fast path; ReadNumber words the message otherwise.
       if (x.is_number() && std::isfinite(x.get<double>())) {
         out.push_back(x.get<double>());
+        continue;
+      }
+      if (allow_missing_samples && x.is_null()) {
+        out.push_back(std::numeric_limits<double>::quiet_NaN());
         continue;
       }
       NumberSpec spec = ForceSpec(i);
@@ -403,11 +410,14 @@ double ForceRecord::duration() const {
   return n < 2 ? 0.0 : static_cast<double>(n - 1) / sample_rate;
 }
 
-Dataset LoadDatasetFile(const std::string& path) {
-  return DatasetFromJson(ParseJsonFile(path, &DatasetSpecAt), path);
+Dataset LoadDatasetFile(const std::string& path,
+                        const DatasetLoadOptions& options) {
+  return DatasetFromJson(ParseJsonFile(path, &DatasetSpecAt), path, options);
 }
 
-Dataset DatasetFromJson(const json& j, const std::string& file) {
+Dataset DatasetFromJson(const json& j,
+                        const std::string& file,
+                        const DatasetLoadOptions& options) {
   const JsonPath root{file, ""};
   if (!j.is_object()) {
     root.Fail(
@@ -446,7 +456,8 @@ Dataset DatasetFromJson(const json& j, const std::string& file) {
     dataset.description = description.get<std::string>();
   }
   dataset.params = ParametersFromJson(j.at("params"), file, kParamsPointer);
-  dataset.record = ReadRecord(j.at("record"), root.Child("record"));
+  dataset.record = ReadRecord(
+      j.at("record"), root.Child("record"), options.allow_missing_samples);
   if (j.contains("irregularity")) {
     dataset.irregularity =
         SampledProfileFromJson(j.at("irregularity"), file, "/irregularity");

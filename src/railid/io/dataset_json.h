@@ -73,16 +73,27 @@ struct Dataset {
   std::optional<GeneratorInfo> generator;
 };
 
+/// How strictly the record is read.
+struct DatasetLoadOptions {
+  /// Accept null force samples (missing data) and load them as NaN. Only
+  /// `identify profile` sets it: it marks the windows holding them as bad
+  /// data; every other reader rejects them (docs/dataset-format.md).
+  bool allow_missing_samples = false;
+};
+
 /// Reads and validates a dataset file. Besides structure, units and signs:
 /// equal channel lengths, finite forces, names in truth/fit that are paper
 /// parameters (with "did you mean"), bounds containing nothing invalid for
 /// the parameter's sign constraint, and an irregularity that covers every
 /// wheel position over the record (RequireIrregularityCoverage with no
 /// lead-in).
-Dataset LoadDatasetFile(const std::string& path);
+Dataset LoadDatasetFile(const std::string& path,
+                        const DatasetLoadOptions& options = {});
 
 /// Validates a parsed dataset; `file` labels errors.
-Dataset DatasetFromJson(const nlohmann::json& j, const std::string& file);
+Dataset DatasetFromJson(const nlohmann::json& j,
+                        const std::string& file,
+                        const DatasetLoadOptions& options = {});
 
 /// The file form, keys in the order above; numbers in shortest round-trip
 /// form (so rerunning a generator reproduces a file byte for byte).

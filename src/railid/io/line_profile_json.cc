@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: MIT
+#include "railid/io/line_profile_json.h"
+
+#include <cmath>
+#include <string>
+
+#include "railid/core/check.h"
+#include "railid/identification/residual_diagnostics.h"
+
+namespace railid {
+namespace {
+
+using json = nlohmann::ordered_json;
+
+// NaN and infinities are not JSON: they become null.
+json Number(double x) { return std::isfinite(x) ? json(x) : json(); }
+
+std::string MethodName(const std::optional<FitMethod>& method) {
+  return method.value_or(FitMethod::kLocal) == FitMethod::kGlobal ? "global"
+                                                                  : "local";
+}
+
+}  // namespace
+
+json WindowResultToJson(const WindowResult& r) {
+  json out = json::object();
+  out["index"] = r.window.index;
+  out["x_start"] = r.window.x_start;
+  out["x_end"] = r.window.x_end;
+  out["samples"] = r.window.samples;
+  out["status"] = r.status;
+  if (!r.reason.empty()) out["reason"] = r.reason;
+  json start = json::object();
+  for (std::size_t m = 0; m < r.names.size(); ++m)
+    start[r.names[m]] = Number(r.start[m]);
+  out["start"] = std::move(start);
+  if (r.status != "ok") return out;
+  json estimates = json::object(), std_error = json::object(),
+       ci95 = json::object(), identifiable = json::object();
+  for (std::size_t m = 0; m < r.names.size(); ++m) {
+    estimates[r.names[m]] = Number(r.estimate[m]);
+    std_error[r.names[m]] = Number(r.std_error[m]);
+    ci95[r.names[m]] =
+        json::array({Number(r.ci95[m][0]), Number(r.ci95[m][1])});
+    identifiable[r.names[m]] = static_cast<bool>(r.identifiable[m]);
+  }
+  out["estimates"] = std::move(estimates);
+  out["std_error"] = std::move(std_error);
+  out["ci95"] = std::move(ci95);
+  out["identifiable"] = std::move(identifiable);
+  out["fit_quality"] = {{"nrmse",
+                         json::array({Number(r.nrmse[0]),
+                                      Number(r.nrmse[1]),
+                                      Number(r.nrmse[2]),
+                                      Number(r.nrmse[3])})},
+                        {"model_check", r.model_check},
+                        {"termination", r.termination},
+                        {"iterations", r.iterations},
+                        {"cost", Number(r.cost)}};
+  out["method"] = r.method;
+  if (!r.fallback.empty()) {
+    out["fallback"] = r.fallback;
+    out["fallback_reason"] = r.fallback_reason;
+    out["fallback_kept"] = r.fallback_kept;
+  }
+  return out;
+}
+
+json LineProfileToJson(const LineProfileSummary& s,
+                       const LineProfileOptions& o,
+                       const Dataset& dataset) {
+  json out = json::object();
+  out["format"] = kLineProfileFormat;
+  out["dataset"] = dataset.file;
+  if (!dataset.description.empty()) out["description"] = dataset.description;
+  json options = json::object();
+  options["window_m"] = o.window;
+  options["step_m"] = o.step;
+  options["chain"] = o.chain;
+  options["free"] = s.plan.free;
+  options["method"] = MethodName(o.fit.method);
+  options["seed"] = o.fit.seed;
+  if (o.fit.band_hz) {
+    options["band_hz"] = *o.fit.band_hz;
+  } else if (dataset.fit && dataset.fit->band_hz) {
+    options["band_hz"] = *dataset.fit->band_hz;
+  } else {
+    options["band_hz"] = ResidualOptions{}.band_hz;
+  }
+  options["poor_nrmse"] = o.poor_nrmse;
+  options["fallback"] = o.fallback;
+  out["options"] = std::move(options);
+  out["convention"] =
+      "window k covers the carbody-centre positions [x_start, x_end) = "
+      "[x0 + k step, x0 + k step + window) m, x = x0 + v t; only whole "
+      "windows are fitted";
+  out["v"] = dataset.params.v;
+  out["dropped_tail_m"] = s.plan.dropped_tail_m;
+  json windows = json::array();
+  for (const WindowResult& r : s.windows)
+    windows.push_back(WindowResultToJson(r));
+  out["windows"] = std::move(windows);
+  out["summary"] = {{"windows", s.windows.size()},
+                    {"ok", s.ok},
+                    {"bad_data", s.bad_data},
+                    {"failed", s.failed},
+                    {"fallback", s.fallbacks}};
+  return out;
+}
+
+std::string FitChainToJsonText(const Dataset& dataset,
+                               const ProfilePlan& plan,
+                               int chain_index,
+                               const LineProfileOptions& options) {
+  json windows = json::array();
+  for (const WindowResult& r : FitChain(dataset, plan, chain_index, options))
+    windows.push_back(WindowResultToJson(r));
+  return windows.dump();
+}
+
+json LineProfileFromChainTexts(const ProfilePlan& plan,
+                               const LineProfileOptions& options,
+                               const Dataset& dataset,
+                               const std::vector<std::string>& chains) {
+  LineProfileSummary empty;
+  empty.plan = plan;
+  json out = LineProfileToJson(empty, options, dataset);
+  json windows = json::array();
+  int ok = 0, bad_data = 0, failed = 0, fallbacks = 0;
+  for (const std::string& text : chains) {
+    for (json& w : json::parse(text)) {
+      const std::string status = w.at("status").get<std::string>();
+      ok += status == "ok";
+      bad_data += status == "bad_data";
+      failed += status == "failed";
+      fallbacks += w.contains("fallback");
+      windows.push_back(std::move(w));
+    }
+  }
+  RAILID_CHECK(windows.size() == plan.windows.size(),
+               windows.size() << " windows from the chains, "
+                              << plan.windows.size() << " planned");
+  out["summary"] = {{"windows", windows.size()},
+                    {"ok", ok},
+                    {"bad_data", bad_data},
+                    {"failed", failed},
+                    {"fallback", fallbacks}};
+  out["windows"] = std::move(windows);
+  return out;
+}
+
+}  // namespace railid
