@@ -6,6 +6,7 @@ option(RAILID_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(RAILID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(RAILID_WERROR "Treat compiler warnings as errors" OFF)
 option(RAILID_WITH_MPI "Distributed runs with MPI (identify batch --mpi; needs OpenMPI)" OFF)
+option(RAILID_BUILD_FUZZERS "Build the libFuzzer programs in fuzz/ (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -33,6 +34,13 @@ endif()
 add_library(railid_warnings INTERFACE)
 target_compile_options(railid_warnings INTERFACE -Wall -Wextra -Wpedantic
   $<$<BOOL:${RAILID_WERROR}>:-Werror>)
+
+if(RAILID_BUILD_FUZZERS)
+  # Only the loaders and their fuzz programs: the library, the CLI and the
+  # tests are the normal build's (tools/fuzz, docs/hardening.md).
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(src)
 add_subdirectory(identify)

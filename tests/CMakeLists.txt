@@ -4,6 +4,19 @@
 # helpers live in testing/test_util.h (this folder is on the include path).
 include(GoogleTest)
 file(GLOB_RECURSE RAILID_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cc)
+# RAILID_TESTS_MATCHING (a regex on the paths below tests/, e.g.
+# "^(io|cli)/"): build only those tests (tools/sanitize's CI subset).
+set(RAILID_TESTS_MATCHING "" CACHE STRING "Build only the tests whose path below tests/ matches this regex")
+if(RAILID_TESTS_MATCHING)
+  set(selected)
+  foreach(source ${RAILID_TEST_SOURCES})
+    file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
+    if(relative MATCHES "${RAILID_TESTS_MATCHING}")
+      list(APPEND selected ${source})
+    endif()
+  endforeach()
+  set(RAILID_TEST_SOURCES ${selected})
+endif()
 # *_mpi_test.cc run `mpirun ... identify --mpi`: only in the MPI build.
 if(NOT RAILID_WITH_MPI)
   list(FILTER RAILID_TEST_SOURCES EXCLUDE REGEX "_mpi_test\\.cc$")
@@ -18,6 +31,11 @@ foreach(source ${RAILID_TEST_SOURCES})
     RAILID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     RAILID_IDENTIFY_PATH="$<TARGET_FILE:identify>")
   add_dependencies(${name} identify)
+  if(name STREQUAL "fuzz_corpus_test")
+    # The fuzz targets' entry functions, as ordinary code (no libFuzzer).
+    target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/fuzz_targets.cc)
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
+  endif()
   # The tests' own code is not what they time (benchmarks do that); at -O1
   # the template instantiations in them compile in about half the time.
   target_compile_options(${name} PRIVATE -O1)

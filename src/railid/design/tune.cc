@@ -9,6 +9,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/design/algorithms.h"
 
 namespace railid {
 namespace {
@@ -18,25 +19,13 @@ namespace {
 // so that the algorithms' arithmetic stays defined.
 constexpr double kUnusableValue = 1e30;
 
-struct AlgorithmInfo {
-  const char* name;
-  nlopt::algorithm algorithm;
-  bool constraints;  // supports nonlinear inequality constraints
-};
-
-const AlgorithmInfo kAlgorithms[] = {
-    {"GN_ISRES", nlopt::GN_ISRES, true},
-    {"GN_DIRECT_L", nlopt::GN_DIRECT_L, false},
-    {"GN_CRS2_LM", nlopt::GN_CRS2_LM, false},
-    {"LN_COBYLA", nlopt::LN_COBYLA, true},
-    {"LN_BOBYQA", nlopt::LN_BOBYQA, false},
-};
-
-const AlgorithmInfo& Algorithm(const std::string& name) {
-  for (const AlgorithmInfo& a : kAlgorithms) {
-    if (name == a.name) return a;
+const TuneAlgorithm& Algorithm(const std::string& name) {
+  const TuneAlgorithm* a = FindTuneAlgorithm(name);
+  if (a == nullptr) {
+    throw InputError(
+        "", "/algorithm/name", "unknown algorithm \"" + name + "\"");
   }
-  throw InputError("", "/algorithm/name", "unknown algorithm \"" + name + "\"");
+  return *a;
 }
 
 std::string ResultName(nlopt::result r) {
@@ -154,7 +143,7 @@ std::string RunStage(const Study& study,
                      int evaluations,
                      TuneProblem* problem,
                      std::vector<double>* u) {
-  const AlgorithmInfo& info = Algorithm(name);
+  const TuneAlgorithm& info = Algorithm(name);
   const unsigned n = static_cast<unsigned>(u->size());
   nlopt::opt opt(info.algorithm, n);
   opt.set_lower_bounds(std::vector<double>(n, 0.0));
@@ -214,16 +203,6 @@ CandidateEvaluation GuardedEvaluation(const Study& study,
 }
 
 }  // namespace
-
-bool KnownAlgorithm(const std::string& name, bool* handles_constraints) {
-  for (const AlgorithmInfo& a : kAlgorithms) {
-    if (name == a.name) {
-      *handles_constraints = a.constraints;
-      return true;
-    }
-  }
-  return false;
-}
 
 double FromUnit(const DesignVariable& v, double u) {
   const double lo = v.bounds[0], hi = v.bounds[1];

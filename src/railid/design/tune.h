@@ -50,9 +50,6 @@ struct TuneSummary {
   double time_s = 0.0;
 };
 
-/// Algorithms accepted by name, and whether each handles the constraints.
-bool KnownAlgorithm(const std::string& name, bool* handles_constraints);
-
 /// Runs the search. Throws InputError only for studies the loader would
 /// reject (an unknown algorithm); evaluation errors stop the search cleanly.
 TuneSummary Tune(const Study& study, const TuneOptions& options = {});

@@ -173,7 +173,13 @@ FeSupport DiscreteSupport() {
 
 FeSupport LoadFeSupportFile(const std::string& path,
                             const Parameters<double>& p) {
-  return FeSupportFromJson(ParseJsonFile(path), path, p);
+  return FeSupportFromText(ReadTextFile(path), path, p);
+}
+
+FeSupport FeSupportFromText(const std::string& text,
+                            const std::string& file,
+                            const Parameters<double>& p) {
+  return FeSupportFromJson(ParseJsonText(text, file), file, p);
 }
 
 FeSupport FeSupportFromJson(const json& j,

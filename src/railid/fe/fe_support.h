@@ -100,6 +100,12 @@ FeSupport DiscreteSupport();
 FeSupport LoadFeSupportFile(const std::string& path,
                             const Parameters<double>& p);
 
+/// Parses and validates the text of a support file (LoadFeSupportFile is
+/// this on the file's bytes); `file` labels errors.
+FeSupport FeSupportFromText(const std::string& text,
+                            const std::string& file,
+                            const Parameters<double>& p);
+
 /// Validates a parsed document; `file` labels errors.
 FeSupport FeSupportFromJson(const nlohmann::json& j,
                             const std::string& file,

@@ -412,7 +412,14 @@ double ForceRecord::duration() const {
 
 Dataset LoadDatasetFile(const std::string& path,
                         const DatasetLoadOptions& options) {
-  return DatasetFromJson(ParseJsonFile(path, &DatasetSpecAt), path, options);
+  return DatasetFromText(ReadTextFile(path), path, options);
+}
+
+Dataset DatasetFromText(const std::string& text,
+                        const std::string& file,
+                        const DatasetLoadOptions& options) {
+  return DatasetFromJson(
+      ParseJsonText(text, file, &DatasetSpecAt), file, options);
 }
 
 Dataset DatasetFromJson(const json& j,

@@ -90,6 +90,12 @@ struct DatasetLoadOptions {
 Dataset LoadDatasetFile(const std::string& path,
                         const DatasetLoadOptions& options = {});
 
+/// Parses and validates the text of a dataset file (LoadDatasetFile is this
+/// on the file's bytes); `file` labels errors.
+Dataset DatasetFromText(const std::string& text,
+                        const std::string& file,
+                        const DatasetLoadOptions& options = {});
+
 /// Validates a parsed dataset; `file` labels errors.
 Dataset DatasetFromJson(const nlohmann::json& j,
                         const std::string& file,

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <sstream>
@@ -412,18 +413,35 @@ IrregularityInput IrregularityFromJson(const json& j, const std::string& file) {
 }
 
 IrregularityInput LoadIrregularityFile(const std::string& path) {
-  return IrregularityFromJson(ParseJsonFile(path, &NumberSpecOf), path);
+  return IrregularityFromText(ReadTextFile(path), path);
+}
+
+IrregularityInput IrregularityFromText(const std::string& text,
+                                       const std::string& file) {
+  return IrregularityFromJson(ParseJsonText(text, file, &NumberSpecOf), file);
 }
 
 ProfileComponent LoadProfileCsv(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
     throw InputError(path,
                      "",
                      std::string("cannot open the file: ") +
                          std::strerror(errno) +
                          " (expected a CSV profile x [m], r [m])");
   }
+  std::string text((std::istreambuf_iterator<char>(file)),
+                   std::istreambuf_iterator<char>());
+  if (file.bad()) {
+    throw InputError(
+        path, "", std::string("cannot read the file: ") + std::strerror(errno));
+  }
+  return ParseProfileCsv(text, path);
+}
+
+ProfileComponent ParseProfileCsv(const std::string& text,
+                                 const std::string& path) {
+  std::istringstream in(text);
   ProfileComponent out;
   out.file = path;
   std::string line;
@@ -477,10 +495,6 @@ ProfileComponent LoadProfileCsv(const std::string& path) {
     out.x.push_back(x);
     out.r.push_back(r);
     previous_line = line_number;
-  }
-  if (in.bad()) {
-    throw InputError(
-        path, "", std::string("cannot read the file: ") + std::strerror(errno));
   }
   if (out.x.size() < 2) {
     throw InputError(path,

@@ -30,6 +30,12 @@ using IrregularityInput = std::variant<SampledProfile, IrregularitySpec>;
 /// "profile_file" components are resolved relative to the folder of `path`.
 IrregularityInput LoadIrregularityFile(const std::string& path);
 
+/// Parses and validates the text of an irregularity file
+/// (LoadIrregularityFile is this on the file's bytes); `file` labels errors
+/// and anchors relative profile_file paths.
+IrregularityInput IrregularityFromText(const std::string& text,
+                                       const std::string& file);
+
 /// Validates a parsed document; `file` labels errors and anchors relative
 /// profile_file paths.
 IrregularityInput IrregularityFromJson(const nlohmann::json& j,
@@ -49,6 +55,10 @@ nlohmann::ordered_json SampledProfileToJson(const SampledProfile& profile);
 /// header line, '#' comments; x strictly increasing. Errors name the file,
 /// the line and the column.
 ProfileComponent LoadProfileCsv(const std::string& path);
+
+/// LoadProfileCsv of the CSV `text`; `file` labels errors.
+ProfileComponent ParseProfileCsv(const std::string& text,
+                                 const std::string& file);
 
 }  // namespace railid
 

@@ -324,7 +324,7 @@ json ParseJsonText(const std::string& text,
   return sax.TakeRoot();
 }
 
-json ParseJsonFile(const std::string& path, const NumberSpecAt& spec_at) {
+std::string ReadTextFile(const std::string& path) {
   std::unique_ptr<std::FILE, int (*)(std::FILE*)> f(
       std::fopen(path.c_str(), "rb"), &std::fclose);
   if (!f) {
@@ -341,7 +341,11 @@ json ParseJsonFile(const std::string& path, const NumberSpecAt& spec_at) {
     throw InputError(
         path, "", std::string("cannot read the file: ") + std::strerror(errno));
   }
-  return ParseJsonText(text, path, spec_at);
+  return text;
+}
+
+json ParseJsonFile(const std::string& path, const NumberSpecAt& spec_at) {
+  return ParseJsonText(ReadTextFile(path), path, spec_at);
 }
 
 std::string DescribeJsonValue(const json& value) {

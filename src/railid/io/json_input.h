@@ -67,6 +67,12 @@ nlohmann::json ParseJsonText(const std::string& text,
                              const std::string& file,
                              const NumberSpecAt& spec_at = nullptr);
 
+/// The bytes of the file at `path`; InputError(path, "", ...) when it cannot
+/// be opened or read. Every loader reads through this and then parses the
+/// text, so a text-based entry point (for the fuzz targets) tests exactly
+/// what the file loader runs.
+std::string ReadTextFile(const std::string& path);
+
 /// Reads and parses `path` (errors as ParseJsonText, plus unreadable files).
 nlohmann::json ParseJsonFile(const std::string& path,
                              const NumberSpecAt& spec_at = nullptr);

@@ -198,7 +198,12 @@ std::optional<NumberSpec> ParameterSpecAt(const std::string& pointer) {
 }
 
 Parameters<double> LoadParametersFile(const std::string& path) {
-  return ParametersFromJson(ParseJsonFile(path, &ParameterSpecAt), path);
+  return ParametersFromText(ReadTextFile(path), path);
+}
+
+Parameters<double> ParametersFromText(const std::string& text,
+                                      const std::string& file) {
+  return ParametersFromJson(ParseJsonText(text, file, &ParameterSpecAt), file);
 }
 
 Parameters<double> ParametersFromJson(const json& j, const std::string& file) {

@@ -28,6 +28,11 @@ namespace railid {
 /// the JSON pointer, the value and the expected value with its unit.
 Parameters<double> LoadParametersFile(const std::string& path);
 
+/// Parses and validates the text of a parameter-set file; `file` labels the
+/// errors. LoadParametersFile is this on the file's bytes.
+Parameters<double> ParametersFromText(const std::string& text,
+                                      const std::string& file);
+
 /// Validates a parsed parameter set; `file` labels the errors. Beyond the
 /// per-value checks, the bogies must not overlap: l5 + l6 > (l1+l2+l3+l4)/2,
 /// i.e. the contact offsets satisfy L1 > L2 > L3 > L4; and the products the

@@ -11,7 +11,8 @@
 #include <sstream>
 
 #include "railid/core/error.h"
-#include "railid/design/tune.h"
+#include "railid/design/algorithms.h"
+#include "railid/design/study.h"
 #include "railid/io/json_input.h"
 #include "railid/io/params_json.h"
 
@@ -490,7 +491,11 @@ Study StudyFromJson(const json& j, const std::string& file) {
 }
 
 Study LoadStudyFile(const std::string& path) {
-  return StudyFromJson(ParseJsonFile(path), path);
+  return StudyFromText(ReadTextFile(path), path);
+}
+
+Study StudyFromText(const std::string& text, const std::string& file) {
+  return StudyFromJson(ParseJsonText(text, file), file);
 }
 
 }  // namespace railid

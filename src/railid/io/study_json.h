@@ -18,6 +18,11 @@ inline constexpr const char* kStudyFormat = "railid-study/1";
 /// relative to the study's folder.
 Study LoadStudyFile(const std::string& path);
 
+/// Parses and validates the text of a study file (LoadStudyFile is this on
+/// the file's bytes); `file` labels errors and anchors a relative "params"
+/// path.
+Study StudyFromText(const std::string& text, const std::string& file);
+
 /// Validates a parsed study; `file` labels errors and anchors a relative
 /// "params" path.
 Study StudyFromJson(const nlohmann::json& j, const std::string& file);
