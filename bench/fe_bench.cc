@@ -20,7 +20,7 @@
 #include "railid/io/params_json.h"
 #include "railid/irregularity/irregularity.h"
 #include "railid/response/record.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 namespace {
 

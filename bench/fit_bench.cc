@@ -13,7 +13,7 @@
 #include "railid/identification/fit.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 namespace {
 

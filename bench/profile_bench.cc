@@ -11,8 +11,8 @@
 
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
-#include "railid/profile/line_profile.h"
-#include "railid/response/simulate.h"
+#include "railid/identification/line_profile.h"
+#include "railid/workflows/simulate.h"
 
 namespace {
 

@@ -10,8 +10,8 @@
 #include <cmath>
 #include <complex>
 
-#include "railid/spectrum/winding.h"
-#include "railid/spectrum/zero_finder.h"
+#include "railid/numerics/winding.h"
+#include "railid/numerics/zero_finder.h"
 
 namespace railid {
 namespace {

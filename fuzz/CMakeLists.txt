@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # libFuzzer programs, one per target of fuzz_targets.cc (docs/hardening.md);
 # tools/fuzz builds and runs them. The targets link a copy of only the
-# library sources the loaders need (15 of the library's 55), compiled with
+# library sources the loaders need (18 of the library's), compiled with
 # the fuzzer's coverage instrumentation and ASan + UBSan: the rest (spectra,
 # FE engine, identification) is template-heavy code the loaders never reach.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -13,18 +13,21 @@ endif()
 set(RAILID_FUZZ_SANITIZERS address,undefined)
 set(RAILID_FUZZ_LOADER_SOURCES
   core/error.cc
+  core/names.cc
+  data/dataset.cc
   design/algorithms.cc
   design/study.cc
   fe/fe_support.cc
   io/csv_import.cc
   io/dataset_json.cc
+  io/fe_support_json.cc
   io/irregularity_json.cc
   io/json_input.cc
   io/params_json.cc
-  io/profile_json.cc
+  io/sampled_profile_json.cc
   io/study_json.cc
   irregularity/irregularity.cc
-  irregularity/profile.cc
+  irregularity/sampled_profile.cc
   irregularity/spectra.cc
   params/parameters.cc)
 list(TRANSFORM RAILID_FUZZ_LOADER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/src/railid/)

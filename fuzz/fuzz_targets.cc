@@ -14,6 +14,7 @@
 
 #include "railid/core/error.h"
 #include "railid/fe/fe_support.h"
+#include "railid/io/fe_support_json.h"
 #include "railid/io/csv_import.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/irregularity_json.h"

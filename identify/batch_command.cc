@@ -11,7 +11,7 @@
 
 #include "fit_options.h"
 #include "railid/core/error.h"
-#include "railid/distributed/batch.h"
+#include "railid/workflows/batch.h"
 #include "railid/distributed/task_map.h"
 #include "railid/io/json_input.h"
 

@@ -16,8 +16,8 @@
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/identification/fit.h"
-#include "railid/identification/fit_input.h"
-#include "railid/identification/fit_json.h"
+#include "railid/workflows/fit_input.h"
+#include "railid/io/fit_json.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/dataset_json.h"
 

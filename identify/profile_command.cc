@@ -20,7 +20,7 @@
 #include "railid/io/atomic_file.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/line_profile_json.h"
-#include "railid/profile/line_profile.h"
+#include "railid/identification/line_profile.h"
 
 namespace railid::cli {
 namespace {

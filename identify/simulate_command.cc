@@ -13,10 +13,11 @@
 #include "railid/core/error.h"
 #include "railid/core/format.h"
 #include "railid/fe/fe_support.h"
+#include "railid/io/fe_support_json.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 namespace railid::cli {
 namespace {

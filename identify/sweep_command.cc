@@ -11,7 +11,7 @@
 
 #include "output.h"
 #include "railid/core/error.h"
-#include "railid/design/design_json.h"
+#include "railid/io/design_json.h"
 #include "railid/design/sweep.h"
 #include "railid/io/study_json.h"
 #include "tune_command.h"

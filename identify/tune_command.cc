@@ -14,7 +14,7 @@
 #include "output.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
-#include "railid/design/design_json.h"
+#include "railid/io/design_json.h"
 #include "railid/design/tune.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/study_json.h"

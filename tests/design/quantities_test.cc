@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 namespace railid {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "design/study_fixtures.h"
 #include "railid/core/error.h"
-#include "railid/design/design_json.h"
+#include "railid/io/design_json.h"
 #include "railid/design/tune.h"
 
 namespace railid {

@@ -10,7 +10,7 @@
 
 #include "railid/io/dataset_json.h"
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 #include "testing/cli_runner.h"
 #include "testing/test_util.h"
 

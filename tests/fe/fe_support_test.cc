@@ -3,6 +3,7 @@
 // doubled for the two-rail beam, segment lookup, and the strict JSON reader
 // (file, JSON pointer, value and unit in every message).
 #include "railid/fe/fe_support.h"
+#include "railid/io/fe_support_json.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

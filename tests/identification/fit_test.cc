@@ -11,9 +11,9 @@
 #include <cmath>
 #include <filesystem>
 
-#include "railid/identification/fit_json.h"
+#include "railid/io/fit_json.h"
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 #include "testing/cli_runner.h"
 #include "testing/synthetic_dataset.h"
 #include "testing/test_util.h"

@@ -10,7 +10,7 @@
 #include <complex>
 
 #include "railid/coupled/characteristic.h"
-#include "railid/spectrum/zero_finder.h"
+#include "railid/numerics/zero_finder.h"
 #include "railid/track/green_function.h"
 #include "testing/track_fixtures.h"
 

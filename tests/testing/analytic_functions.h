@@ -8,7 +8,7 @@
 #include <utility>
 #include <vector>
 
-#include "railid/spectrum/analytic_function.h"
+#include "railid/numerics/analytic_function.h"
 
 namespace railid {
 namespace testing {

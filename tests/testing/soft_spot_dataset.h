@@ -15,7 +15,7 @@
 #include "railid/fe/fe_support.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 namespace railid {
 namespace testing {

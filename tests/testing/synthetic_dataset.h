@@ -8,7 +8,7 @@
 #include <cstdint>
 
 #include "railid/io/params_json.h"
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 namespace railid {
 namespace testing {

@@ -6,6 +6,7 @@
 #ifndef RAILID_CORE_ERROR_H_
 #define RAILID_CORE_ERROR_H_
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -28,6 +29,22 @@ class InputError : public std::runtime_error {
   std::string where_;
   std::string detail_;
 };
+
+/// Where a JSON value sits: the file it came from and its JSON pointer.
+struct JsonPath {
+  std::string file;     ///< as the user gave it ("" when not from a file)
+  std::string pointer;  ///< RFC 6901 pointer, "" for the document root
+
+  /// The member `key` of this object (escapes '~' and '/').
+  JsonPath Child(const std::string& key) const;
+  /// The element `index` of this array.
+  JsonPath Child(std::size_t index) const;
+  /// Throws InputError(file, pointer, what).
+  [[noreturn]] void Fail(const std::string& what) const;
+};
+
+/// The pointer `parent` + "/" + `key`, with '~' -> "~0" and '/' -> "~1".
+std::string AppendPointer(const std::string& parent, const std::string& key);
 
 }  // namespace railid
 

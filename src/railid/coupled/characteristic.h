@@ -27,7 +27,7 @@
 #include <complex>
 
 #include "railid/params/parameters.h"
-#include "railid/spectrum/analytic_function.h"
+#include "railid/numerics/analytic_function.h"
 #include "railid/vehicle/direct_vehicle.h"
 
 namespace railid {

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "railid/design/algorithms.h"
 
+#include "railid/design/nlopt_algorithm.h"
+
 namespace railid {
 namespace {
 

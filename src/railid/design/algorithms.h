@@ -2,25 +2,17 @@
 // The NLopt algorithms `identify tune` accepts by name (docs/design.md). A
 // unit of its own so that the study loader can check a name without linking
 // the search and its evaluation chain (the fuzz targets link the loaders
-// alone, fuzz/CMakeLists.txt).
+// alone, fuzz/CMakeLists.txt). NLopt's ids are in nlopt_algorithm.h, which
+// only the search includes, so that NLopt stays private to the library.
 #ifndef RAILID_DESIGN_ALGORITHMS_H_
 #define RAILID_DESIGN_ALGORITHMS_H_
 
-#include <nlopt.hpp>
 #include <string>
 
 namespace railid {
 
-struct TuneAlgorithm {
-  const char* name;            ///< NLopt's name without the prefix, "GN_ISRES"
-  nlopt::algorithm algorithm;  ///< NLopt's id
-  bool constraints = false;    ///< handles nonlinear inequality constraints
-};
-
-/// The algorithm called `name`, or nullptr.
-const TuneAlgorithm* FindTuneAlgorithm(const std::string& name);
-
-/// Algorithms accepted by name, and whether each handles the constraints.
+/// Whether `name` is an algorithm accepted by name, and if so whether it
+/// handles the nonlinear inequality constraints.
 bool KnownAlgorithm(const std::string& name, bool* handles_constraints);
 
 }  // namespace railid

@@ -9,7 +9,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
-#include "railid/design/algorithms.h"
+#include "railid/design/nlopt_algorithm.h"
 
 namespace railid {
 namespace {

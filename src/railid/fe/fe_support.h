@@ -10,7 +10,7 @@
 // doubled (pad 6.5e7 N/m, 7.5e4 N s/m; half-sleeper 125.5 kg; ballast
 // 531.4 kg, 1.3775e8 N/m, 5.88e4 N s/m; subgrade 7.75e7 N/m, 3.115e4 N s/m).
 //
-// File format "railid-fe-support/1" (validated strictly, json_input.h):
+// File format "railid-fe-support/1" (read strictly by io/fe_support_json.h):
 //
 //   {"format": "railid-fe-support/1", "type": "discrete",
 //    "spacing": 0.6, "offset": 0.0,                        // m (discrete)
@@ -24,7 +24,6 @@
 #ifndef RAILID_FE_FE_SUPPORT_H_
 #define RAILID_FE_FE_SUPPORT_H_
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -95,21 +94,6 @@ FeSupport ContinuousSupport(const Parameters<double>& p);
 
 /// Discrete supports with the (doubled) Zhai defaults every 0.6 m.
 FeSupport DiscreteSupport();
-
-/// Reads and validates a support file. Continuous defaults come from `p`.
-FeSupport LoadFeSupportFile(const std::string& path,
-                            const Parameters<double>& p);
-
-/// Parses and validates the text of a support file (LoadFeSupportFile is
-/// this on the file's bytes); `file` labels errors.
-FeSupport FeSupportFromText(const std::string& text,
-                            const std::string& file,
-                            const Parameters<double>& p);
-
-/// Validates a parsed document; `file` labels errors.
-FeSupport FeSupportFromJson(const nlohmann::json& j,
-                            const std::string& file,
-                            const Parameters<double>& p);
 
 }  // namespace railid
 

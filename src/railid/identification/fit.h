@@ -18,7 +18,7 @@
 #include "railid/identification/free_parameters.h"
 #include "railid/identification/record_residual.h"
 #include "railid/identification/residual_diagnostics.h"
-#include "railid/io/dataset_json.h"
+#include "railid/data/dataset.h"
 
 namespace railid {
 

@@ -6,7 +6,7 @@
 
 #include "railid/core/error.h"
 #include "railid/core/format.h"
-#include "railid/io/json_input.h"
+#include "railid/core/names.h"
 
 namespace railid {
 namespace {

@@ -26,7 +26,7 @@
 
 #include "railid/coupled/characteristic.h"
 #include "railid/identification/free_parameters.h"
-#include "railid/io/dataset_json.h"
+#include "railid/data/dataset.h"
 #include "railid/response/record.h"
 
 namespace railid {

@@ -14,17 +14,9 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "railid/vehicle/direct_vehicle.h"
+#include "railid/data/initial_conditions.h"
 
 namespace railid {
-
-/// Initial state relative to the static equilibrium (paper eqs. 10, 17).
-struct InitialConditions {
-  VehicleVector<double> displacement =
-      VehicleVector<double>::Zero();  ///< [m, rad]
-  VehicleVector<double> velocity =
-      VehicleVector<double>::Zero();  ///< [m/s, rad/s]
-};
 
 InitialConditions LoadInitialConditionsFile(const std::string& path);
 InitialConditions InitialConditionsFromJson(const nlohmann::json& j,

@@ -17,14 +17,10 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
-#include <variant>
 
 #include "railid/irregularity/irregularity.h"
 
 namespace railid {
-
-/// Either form of the input.
-using IrregularityInput = std::variant<SampledProfile, IrregularitySpec>;
 
 /// Reads and validates an irregularity file (either form). Profile files of
 /// "profile_file" components are resolved relative to the folder of `path`.

@@ -16,23 +16,10 @@
 #include <utility>
 #include <vector>
 
+#include "railid/core/error.h"
+#include "railid/core/names.h"
+
 namespace railid {
-
-/// Where a JSON value sits: the file it came from and its JSON pointer.
-struct JsonPath {
-  std::string file;     ///< as the user gave it ("" when not from a file)
-  std::string pointer;  ///< RFC 6901 pointer, "" for the document root
-
-  /// The member `key` of this object (escapes '~' and '/').
-  JsonPath Child(const std::string& key) const;
-  /// The element `index` of this array.
-  JsonPath Child(std::size_t index) const;
-  /// Throws InputError(file, pointer, what).
-  [[noreturn]] void Fail(const std::string& what) const;
-};
-
-/// The pointer `parent` + "/" + `key`, with '~' -> "~0" and '/' -> "~1".
-std::string AppendPointer(const std::string& parent, const std::string& key);
 
 /// Sign constraint of a number.
 enum class NumberSign { kAny, kPositive, kNonNegative };
@@ -80,11 +67,6 @@ nlohmann::json ParseJsonFile(const std::string& path,
 /// A short rendering of a value for messages: `-5`, `the string "abc"`,
 /// `null`, `an array [1.28]` (long values are shortened with "...").
 std::string DescribeJsonValue(const nlohmann::json& value);
-
-/// The candidate closest to `name` in edit distance (ignoring case), when it
-/// is a plausible typo and the single best; "" otherwise.
-std::string ClosestName(const std::string& name,
-                        const std::vector<std::string>& candidates);
 
 /// One allowed key of an object.
 struct KeySpec {

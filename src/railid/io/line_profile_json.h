@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "railid/io/dataset_json.h"
-#include "railid/profile/line_profile.h"
+#include "railid/identification/line_profile.h"
 
 namespace railid {
 

@@ -107,6 +107,10 @@ SampledProfile SampleIrregularity(const IrregularitySpec& spec,
                                   std::size_t n,
                                   std::vector<std::string>* notes = nullptr);
 
+/// An irregularity as given: sampled, or a specification to generate it
+/// from (the input of `identify simulate`; file form io/irregularity_json.h).
+using IrregularityInput = std::variant<SampledProfile, IrregularitySpec>;
+
 }  // namespace railid
 
 #endif  // RAILID_IRREGULARITY_IRREGULARITY_H_

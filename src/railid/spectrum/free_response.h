@@ -15,7 +15,7 @@
 #include <vector>
 
 #include "railid/coupled/static_solution.h"
-#include "railid/io/initial_json.h"
+#include "railid/data/initial_conditions.h"
 #include "railid/params/parameters.h"
 #include "railid/spectrum/spectrum.h"
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "railid/params/parameters.h"
-#include "railid/spectrum/zero_finder.h"
+#include "railid/numerics/zero_finder.h"
 #include "railid/vehicle/direct_vehicle.h"
 
 namespace railid {

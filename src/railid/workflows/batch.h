@@ -4,8 +4,8 @@
 // `identify fit` fits it (one task of a task map: threads or MPI ranks, see
 // task_map.h), and the fit documents plus a railid-batch/1 summary are
 // written to one folder (docs/distributed.md, docs/formats.md).
-#ifndef RAILID_DISTRIBUTED_BATCH_H_
-#define RAILID_DISTRIBUTED_BATCH_H_
+#ifndef RAILID_WORKFLOWS_BATCH_H_
+#define RAILID_WORKFLOWS_BATCH_H_
 
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -76,4 +76,4 @@ void WriteBatch(const BatchPlan& plan,
 
 }  // namespace railid
 
-#endif  // RAILID_DISTRIBUTED_BATCH_H_
+#endif  // RAILID_WORKFLOWS_BATCH_H_

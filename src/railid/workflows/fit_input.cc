@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "railid/identification/fit_input.h"
+#include "railid/workflows/fit_input.h"
 
 #include "railid/core/error.h"
 #include "railid/io/params_json.h"

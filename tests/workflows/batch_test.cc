@@ -2,7 +2,7 @@
 // The batch library: the list is read and every input validated before any
 // fit (errors name the list line or the dataset's JSON path), and a fit that
 // stops at its iteration limit is a "not converged" result, not an error.
-#include "railid/distributed/batch.h"
+#include "railid/workflows/batch.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "railid/distributed/batch.h"
+#include "railid/workflows/batch.h"
 
 #include <ceres/types.h>
 
@@ -11,8 +11,8 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
-#include "railid/identification/fit_input.h"
-#include "railid/identification/fit_json.h"
+#include "railid/workflows/fit_input.h"
+#include "railid/io/fit_json.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/json_input.h"
 

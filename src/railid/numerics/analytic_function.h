@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // The interface between characteristic functions and the certified zero
 // finder: a function of complex w evaluated on railid's proper sheet.
-#ifndef RAILID_SPECTRUM_ANALYTIC_FUNCTION_H_
-#define RAILID_SPECTRUM_ANALYTIC_FUNCTION_H_
+#ifndef RAILID_NUMERICS_ANALYTIC_FUNCTION_H_
+#define RAILID_NUMERICS_ANALYTIC_FUNCTION_H_
 
 #include <complex>
 #include <functional>
@@ -27,4 +27,4 @@ using AnalyticFunction = std::function<AnalyticSample(std::complex<double>)>;
 
 }  // namespace railid
 
-#endif  // RAILID_SPECTRUM_ANALYTIC_FUNCTION_H_
+#endif  // RAILID_NUMERICS_ANALYTIC_FUNCTION_H_

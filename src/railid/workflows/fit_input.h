@@ -2,8 +2,8 @@
 // The dataset a fit starts from, as `identify fit` and `identify batch` read
 // it: the validated file, the --start overrides applied to its parameters,
 // and an irregularity (the record residual needs one).
-#ifndef RAILID_IDENTIFICATION_FIT_INPUT_H_
-#define RAILID_IDENTIFICATION_FIT_INPUT_H_
+#ifndef RAILID_WORKFLOWS_FIT_INPUT_H_
+#define RAILID_WORKFLOWS_FIT_INPUT_H_
 
 #include <string>
 #include <vector>
@@ -20,4 +20,4 @@ Dataset LoadFitDataset(const std::string& path,
 
 }  // namespace railid
 
-#endif  // RAILID_IDENTIFICATION_FIT_INPUT_H_
+#endif  // RAILID_WORKFLOWS_FIT_INPUT_H_

@@ -3,7 +3,7 @@
 // counts: polynomials with known roots, the test functions of
 // root-finding.md sec. 6.1, random boxes, zeros on and next to the contour,
 // and non-analytic functions that must never give a count.
-#include "railid/spectrum/winding.h"
+#include "railid/numerics/winding.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // identify simulate as a library call and as a command: datasets that load,
 // truth and fit blocks, seeded noise of the requested level, error messages
 // naming the shortfall, and the bundled datasets reproducing byte for byte.
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Subdivision, contour moments, box-restricted Newton with deflation, and
 // multiplicities from small-circle windings (docs/spectrum.md sec. 3).
-#include "railid/spectrum/zero_finder.h"
+#include "railid/numerics/zero_finder.h"
 
 #include <algorithm>
 #include <array>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "railid/profile/line_profile.h"
+#include "railid/identification/line_profile.h"
 
 #include <algorithm>
 #include <chrono>

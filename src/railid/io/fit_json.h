@@ -3,8 +3,8 @@
 // estimates with standard errors, 95 % intervals, correlations and
 // identifiability, the optimiser's account, the fit quality and the full
 // parameter set with the estimates substituted (usable by every command).
-#ifndef RAILID_IDENTIFICATION_FIT_JSON_H_
-#define RAILID_IDENTIFICATION_FIT_JSON_H_
+#ifndef RAILID_IO_FIT_JSON_H_
+#define RAILID_IO_FIT_JSON_H_
 
 #include <nlohmann/json.hpp>
 
@@ -17,4 +17,4 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& summary,
 
 }  // namespace railid
 
-#endif  // RAILID_IDENTIFICATION_FIT_JSON_H_
+#endif  // RAILID_IO_FIT_JSON_H_

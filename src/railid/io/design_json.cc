@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "railid/design/design_json.h"
+#include "railid/io/design_json.h"
 
 #include <cmath>
 

@@ -4,16 +4,16 @@
 // moments and box-restricted Newton in the small boxes, and acceptance of a
 // box only when the multiplicities found add up to its winding
 // (docs/spectrum.md sec. 3). Generic: nothing here knows about railways.
-#ifndef RAILID_SPECTRUM_ZERO_FINDER_H_
-#define RAILID_SPECTRUM_ZERO_FINDER_H_
+#ifndef RAILID_NUMERICS_ZERO_FINDER_H_
+#define RAILID_NUMERICS_ZERO_FINDER_H_
 
 #include <cmath>
 #include <complex>
 #include <string>
 #include <vector>
 
-#include "railid/spectrum/analytic_function.h"
-#include "railid/spectrum/winding.h"
+#include "railid/numerics/analytic_function.h"
+#include "railid/numerics/winding.h"
 
 namespace railid {
 
@@ -95,4 +95,4 @@ ZeroFinderResult FindZeros(
 
 }  // namespace railid
 
-#endif  // RAILID_SPECTRUM_ZERO_FINDER_H_
+#endif  // RAILID_NUMERICS_ZERO_FINDER_H_

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // Record synthesis into a dataset (simulate.h).
-#include "railid/response/simulate.h"
+#include "railid/workflows/simulate.h"
 
 #include <cmath>
 #include <sstream>

@@ -3,7 +3,7 @@
 // sample indices, the option errors, the bad-data checks, and acceptance 1
 // of the line-profile issue on a finite-element record with a soft spot
 // (truth s(x) known exactly: continuous Winkler support, soft_spot_dataset.h).
-#include "railid/profile/line_profile.h"
+#include "railid/identification/line_profile.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Adaptive phase tracking of arg D along straight segments and the winding
 // number of a rectangle (docs/spectrum.md sec. 2).
-#include "railid/spectrum/winding.h"
+#include "railid/numerics/winding.h"
 
 #include <Eigen/Eigenvalues>
 #include <algorithm>

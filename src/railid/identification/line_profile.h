@@ -15,8 +15,8 @@
 // last good one); a chain's first window starts from the dataset's values
 // (local) or from a global search. Chains are independent, so they are the
 // parallel tasks and the result does not depend on the thread count.
-#ifndef RAILID_PROFILE_LINE_PROFILE_H_
-#define RAILID_PROFILE_LINE_PROFILE_H_
+#ifndef RAILID_IDENTIFICATION_LINE_PROFILE_H_
+#define RAILID_IDENTIFICATION_LINE_PROFILE_H_
 
 #include <array>
 #include <cstddef>
@@ -25,7 +25,7 @@
 #include <vector>
 
 #include "railid/identification/fit.h"
-#include "railid/io/dataset_json.h"
+#include "railid/data/dataset.h"
 
 namespace railid {
 
@@ -156,4 +156,4 @@ LineProfileSummary FitLineProfile(
 
 }  // namespace railid
 
-#endif  // RAILID_PROFILE_LINE_PROFILE_H_
+#endif  // RAILID_IDENTIFICATION_LINE_PROFILE_H_

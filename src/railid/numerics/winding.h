@@ -3,8 +3,8 @@
 // boundary of a rectangle by adaptive phase tracking of arg D, with a
 // double-sampling certificate (docs/spectrum.md sec. 2). Generic: nothing
 // here knows about railways.
-#ifndef RAILID_SPECTRUM_WINDING_H_
-#define RAILID_SPECTRUM_WINDING_H_
+#ifndef RAILID_NUMERICS_WINDING_H_
+#define RAILID_NUMERICS_WINDING_H_
 
 #include <algorithm>
 #include <array>
@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "railid/spectrum/analytic_function.h"
+#include "railid/numerics/analytic_function.h"
 
 namespace railid {
 
@@ -251,4 +251,4 @@ WindingStatus RectangleMoments(Tracer* tracer,
 }  // namespace internal
 }  // namespace railid
 
-#endif  // RAILID_SPECTRUM_WINDING_H_
+#endif  // RAILID_NUMERICS_WINDING_H_

@@ -4,8 +4,8 @@
 // finite-element engine: fe/fe_record.h), with seeded measurement noise and
 // the dataset's truth and fit blocks. Deterministic: the same inputs give
 // the same dataset bit for bit.
-#ifndef RAILID_RESPONSE_SIMULATE_H_
-#define RAILID_RESPONSE_SIMULATE_H_
+#ifndef RAILID_WORKFLOWS_SIMULATE_H_
+#define RAILID_WORKFLOWS_SIMULATE_H_
 
 #include <array>
 #include <cstdint>
@@ -17,8 +17,8 @@
 #include "railid/fe/fe_options.h"
 #include "railid/fe/fe_record.h"
 #include "railid/fe/fe_support.h"
-#include "railid/io/dataset_json.h"
-#include "railid/io/irregularity_json.h"
+#include "railid/data/dataset.h"
+#include "railid/irregularity/irregularity.h"
 #include "railid/params/parameters.h"
 #include "railid/response/record.h"
 
@@ -94,4 +94,4 @@ SimulationResult Simulate(const Parameters<double>& params,
 
 }  // namespace railid
 
-#endif  // RAILID_RESPONSE_SIMULATE_H_
+#endif  // RAILID_WORKFLOWS_SIMULATE_H_

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Result documents of `identify tune` (railid-tune/1) and `identify sweep`
 // (railid-sweep/1), docs/study-format.md.
-#ifndef RAILID_DESIGN_DESIGN_JSON_H_
-#define RAILID_DESIGN_DESIGN_JSON_H_
+#ifndef RAILID_IO_DESIGN_JSON_H_
+#define RAILID_IO_DESIGN_JSON_H_
 
 #include <nlohmann/json.hpp>
 
@@ -28,4 +28,4 @@ nlohmann::ordered_json QuantityValueToJson(const QuantityValue& q);
 
 }  // namespace railid
 
-#endif  // RAILID_DESIGN_DESIGN_JSON_H_
+#endif  // RAILID_IO_DESIGN_JSON_H_

@@ -4,7 +4,7 @@
 // annular combustion chamber, the cxroots issue-299 combustor), plus zeros
 // on edges and cuts, close pairs, exact multiple zeros, tight clusters and
 // a branch cut, which must never come back certified.
-#include "railid/spectrum/zero_finder.h"
+#include "railid/numerics/zero_finder.h"
 
 #include <gtest/gtest.h>
 

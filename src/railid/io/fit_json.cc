@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "railid/identification/fit_json.h"
+#include "railid/io/fit_json.h"
 
 #include <cmath>
 
