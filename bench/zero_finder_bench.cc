@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Cost of the certified zero finder (spectrum/zero_finder.h): evaluations of
+// Cost of the certified zero finder (numerics/zero_finder.h): evaluations of
 // D and time for KVB 1.4.5, prod_{k=1}^{10} (w - k) in [-1, 11] x [-1, 1]
 // (counting alone, and locating all ten zeros), and for the 24 zeros of the
 // annular combustion chamber. One evaluation of the product (ten complex

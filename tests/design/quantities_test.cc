@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Design quantities against references they do not produce: the ISO 8041
 // value of W_b, the profile variance of spectra.h, hand statics, the rms of
-// a long simulated record (response/simulate.h), and the track's critical
+// a long simulated record (workflows/simulate.h), and the track's critical
 // speed v_cr.
 #include "railid/design/quantities.h"
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The phase-tracked winding number (spectrum/winding.h) against exact zero
+// The phase-tracked winding number (numerics/winding.h) against exact zero
 // counts: polynomials with known roots, the test functions of
 // root-finding.md sec. 6.1, random boxes, zeros on and next to the contour,
 // and non-analytic functions that must never give a count.

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// The certified zero finder (spectrum/zero_finder.h) on the test functions
+// The certified zero finder (numerics/zero_finder.h) on the test functions
 // of root-finding.md sec. 6.1 with known zeros (cxroots' KVB examples, the
 // annular combustion chamber, the cxroots issue-299 combustor), plus zeros
 // on edges and cuts, close pairs, exact multiple zeros, tight clusters and
