@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "railid/io/dataset_json.h"
 #include "railid/io/fit_json.h"
 #include "railid/io/params_json.h"
 #include "railid/workflows/simulate.h"

@@ -18,6 +18,7 @@
 
 #include "railid/fe/fe_equivalent.h"
 #include "railid/identification/fit.h"
+#include "railid/io/dataset_json.h"
 #include "testing/synthetic_dataset.h"
 
 namespace railid {
