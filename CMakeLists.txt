@@ -6,6 +6,7 @@ option(RAILID_BUILD_TESTS "Build the GoogleTest suite" ${PROJECT_IS_TOP_LEVEL})
 option(RAILID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(RAILID_WERROR "Treat compiler warnings as errors" OFF)
 option(RAILID_WITH_MPI "Distributed runs with MPI (identify batch --mpi; needs OpenMPI)" OFF)
+option(RAILID_BUILD_EXAMPLES "Build examples/ against the in-tree library, and test them against an installed copy" ${PROJECT_IS_TOP_LEVEL})
 option(RAILID_BUILD_FUZZERS "Build the libFuzzer programs in fuzz/ (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -15,7 +16,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif()
 
+include(GNUInstallDirs)
+
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(Ceres 2.1 REQUIRED)
@@ -44,6 +48,12 @@ endif()
 
 add_subdirectory(src)
 add_subdirectory(identify)
+include(cmake/install.cmake)
+# The outside-project example, built here against the in-tree targets (the
+# ctest test examples.InstalledPackage builds it against an installed copy).
+if(RAILID_BUILD_EXAMPLES)
+  add_subdirectory(examples/frf_and_fit)
+endif()
 
 if(RAILID_BUILD_TESTS)
   enable_testing()

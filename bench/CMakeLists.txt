@@ -5,6 +5,6 @@ file(GLOB RAILID_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_b
 foreach(source ${RAILID_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE railid::core benchmark::benchmark_main railid_warnings)
+  target_link_libraries(${name} PRIVATE railid::railid benchmark::benchmark_main railid_warnings)
   target_compile_definitions(${name} PRIVATE RAILID_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

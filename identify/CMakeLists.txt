@@ -1,8 +1,9 @@
 # SPDX-License-Identifier: MIT
-# The `identify` command line: argument parsing only, all work in railid::core.
+# The `identify` command line: argument parsing only, all work in the library
+# (railid::workflows and the layers below it).
 file(GLOB RAILID_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cc)
 add_executable(identify ${RAILID_CLI_SOURCES})
-target_link_libraries(identify PRIVATE railid::core CLI11::CLI11 railid_warnings)
+target_link_libraries(identify PRIVATE railid::workflows CLI11::CLI11 railid_warnings)
 if(RAILID_WITH_MPI)
   target_link_libraries(identify PRIVATE railid::mpi)  # identify batch --mpi
 endif()

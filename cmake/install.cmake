@@ -1,0 +1,34 @@
+# SPDX-License-Identifier: MIT
+# The installable package: the layer libraries, their headers under
+# include/railid, the identify program, and lib/cmake/railid with
+# railidConfig.cmake, so that find_package(railid CONFIG) finds an installed
+# railid (examples/frf_and_fit builds against one in the ctest test
+# examples.InstalledPackage).
+include(CMakePackageConfigHelpers)
+
+set(RAILID_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/railid)
+set(RAILID_EXPORTED_TARGETS ${RAILID_LAYERS} railid_jet railid_railid)
+if(RAILID_WITH_MPI)
+  list(APPEND RAILID_EXPORTED_TARGETS railid_mpi)
+endif()
+install(TARGETS ${RAILID_EXPORTED_TARGETS} EXPORT railidTargets
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+# The public headers; design/nlopt_algorithm.h is the NLopt side of
+# design/ and includes nlopt.hpp, which consumers do not get.
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/railid
+  DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+  FILES_MATCHING PATTERN "*.h"
+  PATTERN "nlopt_algorithm.h" EXCLUDE)
+install(EXPORT railidTargets NAMESPACE railid::
+  DESTINATION ${RAILID_INSTALL_CMAKEDIR})
+
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/railidConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/railidConfig.cmake
+  INSTALL_DESTINATION ${RAILID_INSTALL_CMAKEDIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/railidConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/railidConfig.cmake
+  ${PROJECT_BINARY_DIR}/railidConfigVersion.cmake
+  DESTINATION ${RAILID_INSTALL_CMAKEDIR})
