@@ -1,0 +1,10 @@
+// SPDX-License-Identifier: MIT
+// RecordResidual::ModelComponents<7> (record_residual_jet.h).
+#include "railid/identification/record_residual_jet.h"
+
+namespace railid {
+
+template bool RecordResidual::ModelComponents<7>(
+    const double*, std::vector<double>*, std::vector<double>*) const;
+
+}  // namespace railid
