@@ -15,12 +15,15 @@ install(TARGETS ${RAILID_EXPORTED_TARGETS} EXPORT railidTargets
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-# The public headers; design/nlopt_algorithm.h is the NLopt side of
-# design/ and includes nlopt.hpp, which consumers do not get.
+# The public headers. Not: design/nlopt_algorithm.h, the NLopt side of
+# design/ (it includes nlopt.hpp, which consumers do not get), and
+# identification/record_residual_jet.h, the Jet kernel's definition for the
+# files that instantiate it.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/railid
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h"
-  PATTERN "nlopt_algorithm.h" EXCLUDE)
+  PATTERN "nlopt_algorithm.h" EXCLUDE
+  PATTERN "record_residual_jet.h" EXCLUDE)
 install(EXPORT railidTargets NAMESPACE railid::
   DESTINATION ${RAILID_INSTALL_CMAKEDIR})
 

@@ -256,11 +256,13 @@ void RecordResidual::BandComponents(
   }
 }
 
-// One translation unit per Jet width (record_residual_jet<N>.cc, from
-// record_residual_jet.h): each is a large instantiation of the model
-// transfer, and apart they compile in parallel and in less memory.
-#define RAILID_RECORD_RESIDUAL_WIDTH(N)                                  \
-  extern template bool RecordResidual::ModelComponents<N>(               \
+// Instantiated in two translation units (record_residual_jet_narrow.cc: N
+// = 0..4, record_residual_jet_wide.cc: 5..8, from record_residual_jet.h):
+// each is a large instantiation of the model transfer, and apart they
+// compile in parallel and in less memory. One unit per width would cost
+// twice the CPU time (measured, docs/performance.md "Build time").
+#define RAILID_RECORD_RESIDUAL_WIDTH(N)                    \
+  extern template bool RecordResidual::ModelComponents<N>( \
       const double*, std::vector<double>*, std::vector<double>*) const;
 RAILID_RECORD_RESIDUAL_WIDTH(0)
 RAILID_RECORD_RESIDUAL_WIDTH(1)

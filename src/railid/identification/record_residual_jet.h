@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // RecordResidual::ModelComponents<N>, the Jet kernel of the record residual,
-// for the files that instantiate it: record_residual_jet<N>.cc, one Jet
-// width each (record_residual.cc declares them). Private to identification/.
+// for the files that instantiate it: record_residual_jet_narrow.cc and
+// record_residual_jet_wide.cc (record_residual.cc declares the
+// instantiations). Private to identification/.
 #ifndef RAILID_IDENTIFICATION_RECORD_RESIDUAL_JET_H_
 #define RAILID_IDENTIFICATION_RECORD_RESIDUAL_JET_H_
 
