@@ -7,6 +7,7 @@ option(RAILID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(RAILID_WERROR "Treat compiler warnings as errors" OFF)
 option(RAILID_WITH_MPI "Distributed runs with MPI (identify batch --mpi; needs OpenMPI)" OFF)
 option(RAILID_BUILD_EXAMPLES "Build examples/ against the in-tree library, and test them against an installed copy" ${PROJECT_IS_TOP_LEVEL})
+option(RAILID_USE_LLD "Link with lld (-fuse-ld=lld): about 3x faster links (docs/performance.md)" OFF)
 option(RAILID_BUILD_FUZZERS "Build the libFuzzer programs in fuzz/ (clang only)" OFF)
 
 set(CMAKE_CXX_STANDARD 17)
@@ -33,6 +34,11 @@ endif()
 # Only looked for when asked: the default build needs no MPI installed.
 if(RAILID_WITH_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
+
+# CMAKE_LINKER_TYPE is CMake 3.29; this is the 3.25 way.
+if(RAILID_USE_LLD)
+  add_link_options(-fuse-ld=lld)
 endif()
 
 add_library(railid_warnings INTERFACE)
