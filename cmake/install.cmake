@@ -11,9 +11,9 @@ set(RAILID_EXPORTED_TARGETS ${RAILID_LAYERS} railid_jet railid_railid)
 if(RAILID_WITH_MPI)
   list(APPEND RAILID_EXPORTED_TARGETS railid_mpi)
 endif()
+# (The layers name include/ themselves, $<INSTALL_INTERFACE> in src/.)
 install(TARGETS ${RAILID_EXPORTED_TARGETS} EXPORT railidTargets
-  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-  INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(TARGETS identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The public headers. Not: design/nlopt_algorithm.h, the NLopt side of
 # design/ (it includes nlopt.hpp, which consumers do not get), and

@@ -28,9 +28,11 @@ file(REMOVE_RECURSE ${WORK_DIR})
 set(prefix ${WORK_DIR}/prefix)
 set(example_build ${WORK_DIR}/build)
 run(install ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix})
-if(EXISTS ${prefix}/include/railid/design/nlopt_algorithm.h)
-  message(FATAL_ERROR "the private header design/nlopt_algorithm.h was installed")
-endif()
+foreach(private design/nlopt_algorithm.h identification/record_residual_jet.h)
+  if(EXISTS ${prefix}/include/railid/${private})
+    message(FATAL_ERROR "the private header ${private} was installed")
+  endif()
+endforeach()
 
 set(configure_args -S ${SOURCE_DIR}/examples/frf_and_fit -B ${example_build}
   -G ${GENERATOR} -DCMAKE_CXX_COMPILER=${CXX_COMPILER}
