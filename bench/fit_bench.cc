@@ -40,7 +40,7 @@ void Run(const railid::Dataset& d,
   railid::FitSummary summary;
   for (auto _ : state) summary = railid::Fit(d, o);
   state.counters["fit_time_s"] = summary.time_s;
-  state.counters["iterations"] = summary.iterations;
+  state.counters["iterations"] = summary.local.iterations;
   state.counters["evaluations"] = summary.evaluations;
   const double truth[] = {9.4e7, 5.3e4, 2.22e9, 5e4};
   double worst = 0.0;

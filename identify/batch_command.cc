@@ -13,6 +13,7 @@
 #include "railid/core/error.h"
 #include "railid/workflows/batch.h"
 #include "railid/distributed/task_map.h"
+#include "railid/io/batch_json.h"
 #include "railid/io/json_input.h"
 
 namespace railid::cli {
@@ -30,6 +31,23 @@ struct Options {
 
 using Clock = std::chrono::steady_clock;
 
+// The library's option fields -> the flags: the fit's, and PlanBatch's and
+// WriteBatch's "out_dir", also on an error that names an output file.
+InputError BatchFlags(const InputError& error) {
+  if (error.where() == "out_dir")
+    return InputError(error.file(), "--out", error.detail());
+  return WithFlags(error, FitFieldFlags());
+}
+
+template <typename F>
+auto WithBatchFlags(F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw BatchFlags(e);
+  }
+}
+
 // "1 dataset", "3 datasets".
 std::string Count(std::size_t n, const std::string& noun) {
   return std::to_string(n) + " " + noun + (n == 1 ? "" : "s");
@@ -46,7 +64,8 @@ TaskDone Progress(const Options& a, const BatchPlan& plan) {
                  ++*finished,
                  plan.entries.size(),
                  plan.entries[k].dataset.c_str(),
-                 FitStatus(fit.at("termination").get<std::string>()).c_str(),
+                 ToString(BatchStatusOfTermination(
+                     fit.at("termination").get<std::string>())),
                  fit.at("iterations").get<int>());
   };
 }
@@ -57,7 +76,7 @@ void Finish(const Options& a,
             uint64_t seed,
             Clock::time_point start) {
   const nlohmann::ordered_json summary = BatchSummaryToJson(plan, fits, seed);
-  WriteBatch(plan, fits, summary);
+  WithBatchFlags([&] { WriteBatch(plan, fits, summary); });
   if (!a.quiet) {
     std::fprintf(stderr,
                  "identify batch: %s, %d converged, %.2f s; results in %s\n",
@@ -90,7 +109,8 @@ void RunMpi(const Options& a, Clock::time_point start) {
                        "rank per core (mpirun -np P)");
     }
     ToFitOptions(a.fit);
-    const BatchPlan plan = PlanBatch(a.list_path, a.out_dir, a.fit.start);
+    const BatchPlan plan = WithBatchFlags(
+        [&] { return PlanBatch(a.list_path, a.out_dir, a.fit.start); });
     const std::string how = "on " + Count(MpiSize(), "MPI rank");
     AnnouncePlan(a, plan, how.c_str());
     return BatchPlanToJson(plan);
@@ -100,7 +120,9 @@ void RunMpi(const Options& a, Clock::time_point start) {
   const FitOptions options = ToFitOptions(a.fit);
   const std::vector<std::string> fits = MpiMap(
       static_cast<int>(plan.entries.size()),
-      [&](int k) { return FitBatchEntry(plan, k, options); },
+      [&](int k) {
+        return WithBatchFlags([&] { return FitBatchEntry(plan, k, options); });
+      },
       IsRootRank() ? Progress(a, plan) : TaskDone());
   if (IsRootRank()) Finish(a, plan, fits, options.seed, start);
 }
@@ -124,13 +146,16 @@ void Run(const Options& a) {
         "", "-j", std::to_string(a.threads) + ": expected 1..256 threads");
   }
   const FitOptions options = ToFitOptions(a.fit);
-  const BatchPlan plan = PlanBatch(a.list_path, a.out_dir, a.fit.start);
+  const BatchPlan plan = WithBatchFlags(
+      [&] { return PlanBatch(a.list_path, a.out_dir, a.fit.start); });
   const std::string how = "on " + Count(a.threads, "thread");
   AnnouncePlan(a, plan, how.c_str());
   const std::vector<std::string> fits = ThreadMap(
       static_cast<int>(plan.entries.size()),
       a.threads,
-      [&](int k) { return FitBatchEntry(plan, k, options); },
+      [&](int k) {
+        return WithBatchFlags([&] { return FitBatchEntry(plan, k, options); });
+      },
       Progress(a, plan));
   Finish(a, plan, fits, options.seed, start);
 }

@@ -33,6 +33,22 @@ struct Options {
   bool quiet = false;
 };
 
+// The fit's report on stderr: "identify fit: " before each line that is not
+// a detail line (those start with a blank).
+void PrintReport(const std::string& report) {
+  std::size_t begin = 0;
+  while (begin < report.size()) {
+    const std::size_t end = report.find('\n', begin);
+    const std::string line = report.substr(begin, end - begin);
+    std::fprintf(stderr,
+                 "%s%s\n",
+                 line.rfind(' ', 0) == 0 ? "" : "identify fit: ",
+                 line.c_str());
+    if (end == std::string::npos) break;
+    begin = end + 1;
+  }
+}
+
 void Run(const Options& a) {
   CheckOutputPath(a.out_path, {a.dataset_path});
   FitOptions o = ToFitOptions(a.fit);
@@ -42,8 +58,10 @@ void Run(const Options& a) {
       std::cerr << "identify fit: " << line << "\n";
     };
   }
-  const Dataset dataset = LoadFitDataset(a.dataset_path, a.fit.start);
-  CheckFitInputs(dataset, o);  // before the first line on stderr
+  const Dataset dataset = WithFitFlags(
+      [&] { return LoadFitDataset(a.dataset_path, a.fit.start); });
+  // Before the first line on stderr.
+  WithFitFlags([&] { return CheckFitInputs(dataset, o); });
   if (!a.quiet) {
     std::fprintf(
         stderr,
@@ -53,52 +71,16 @@ void Run(const Options& a) {
         dataset.record.sample_rate,
         dataset.params.v);
   }
-  const FitSummary s = Fit(dataset, o);
+  const FitSummary s = WithFitFlags([&] { return Fit(dataset, o); });
   if (!a.plot_dir.empty()) std::filesystem::create_directories(a.plot_dir);
   const nlohmann::ordered_json result = FitSummaryToJson(s, dataset);
   WriteResult(result.dump(2) + "\n", a.out_path);
-  if (!a.quiet) {
-    std::fprintf(stderr,
-                 "identify fit: %s search, %d evaluations, %d iterations, "
-                 "%.2f s; noise sigma %.4g N; nrmse %.3g %.3g %.3g %.3g\n",
-                 s.method == FitMethod::kGlobal ? "global + local" : "local",
-                 s.evaluations,
-                 s.iterations,
-                 s.time_s,
-                 s.sigma,
-                 s.nrmse_time[0],
-                 s.nrmse_time[1],
-                 s.nrmse_time[2],
-                 s.nrmse_time[3]);
-    for (std::size_t m = 0; m < s.free.size(); ++m) {
-      std::fprintf(stderr,
-                   "  %-6s %.6e %s  +- %.3e  95%% [%.6e, %.6e]%s\n",
-                   s.free[m].name.c_str(),
-                   s.estimate[m],
-                   s.free[m].unit,
-                   s.std_error[m],
-                   s.ci95[m][0],
-                   s.ci95[m][1],
-                   s.identifiable[m]
-                       ? ""
-                       : ("  NOT IDENTIFIABLE from this record: " +
-                          s.identifiability_notes[m])
-                             .c_str());
-    }
-    std::fprintf(stderr,
-                 "identify fit: model check: %s\n",
-                 s.model_check.verdict.c_str());
-    for (const std::string& note : s.model_check.notes)
-      std::fprintf(stderr, "  %s\n", note.c_str());
-  }
+  if (!a.quiet) PrintReport(s.BriefReport());
   if (!a.plot_dir.empty()) {
     const std::string result_path = a.plot_dir + "/fit.json";
     WriteFileAtomically(result_path, result.dump(2) + "\n");
-    nlohmann::ordered_json model;
-    model["format"] = "railid-fit-model/1";
-    model["sample_rate"] = dataset.record.sample_rate;
-    model["contact_force"] = s.model_record;
-    WriteFileAtomically(a.plot_dir + "/model.json", model.dump() + "\n");
+    WriteFileAtomically(a.plot_dir + "/model.json",
+                        FitModelToJson(s, dataset).dump() + "\n");
     const std::string command =
         std::string("/usr/bin/python3 ") + RAILID_TOOLS_DIR + "/plot_fit.py '" +
         a.dataset_path + "' '" + result_path + "' --out '" + a.plot_dir + "'";

@@ -4,13 +4,18 @@
 #include <CLI/CLI.hpp>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <utility>
 
 #include "railid/core/error.h"
+#include "railid/data/band.h"
 
 namespace railid::cli {
 namespace {
+
+// The band's own check, before the record's sample rate is known.
+constexpr double kNoRecord = std::numeric_limits<double>::infinity();
 
 // "s=1e7:1e9" -> ("s", {1e7, 1e9}).
 std::pair<std::string, std::array<double, 2>> ParseBound(
@@ -79,6 +84,27 @@ void AddFitArguments(CLI::App& cmd, FitArguments& a) {
       ->capture_default_str();
 }
 
+const FieldFlags& FitFieldFlags() {
+  static const FieldFlags flags = {
+      {"free", "--free"},
+      {"bounds", "--bounds"},
+      {"band_hz", "--band"},
+      {"global_evaluations", "--evaluations"},
+      {"model_check.sleeper_spacing", "--sleeper-spacing"},
+      {"start", "--start"}};
+  return flags;
+}
+
+std::optional<std::array<double, 2>> BandArgument(
+    const std::vector<double>& band) {
+  if (band.empty()) return std::nullopt;
+  if (band.size() != 2 ||
+      CheckBand({band[0], band[1]}, kNoRecord) != BandFault::kNone)
+    throw InputError(
+        "", "--band", "expected F_LO,F_HI in Hz with 0 <= F_LO < F_HI");
+  return std::array<double, 2>{band[0], band[1]};
+}
+
 FitOptions ToFitOptions(const FitArguments& a) {
   FitOptions o;
   o.free = a.free;
@@ -90,12 +116,7 @@ FitOptions ToFitOptions(const FitArguments& a) {
     throw InputError(
         "", "--method", "\"" + a.method + "\": expected local or global");
   }
-  if (!a.band.empty()) {
-    if (a.band.size() != 2 || !(a.band[0] >= 0.0 && a.band[0] < a.band[1]))
-      throw InputError(
-          "", "--band", "expected F_LO,F_HI in Hz with 0 <= F_LO < F_HI");
-    o.band_hz = std::array<double, 2>{a.band[0], a.band[1]};
-  }
+  o.band_hz = BandArgument(a.band);
   if (a.loss == "none") {
     o.loss = FitLoss::kNone;
   } else if (a.loss == "huber") {
@@ -124,17 +145,10 @@ FitOptions ToFitOptions(const FitArguments& a) {
                      "\"" + a.algorithm +
                          "\": expected direct_l, crs2_lm, mlsl_lds or isres");
   }
-  if (a.evaluations < 1 || a.evaluations > 1000000)
-    throw InputError("", "--evaluations", "expected 1..1e6 evaluations");
   o.global_evaluations = a.evaluations;
   o.seed = a.seed;
-  if (!(a.sleeper_spacing >= 0.0) || !std::isfinite(a.sleeper_spacing)) {
-    throw InputError("",
-                     "--sleeper-spacing",
-                     std::to_string(a.sleeper_spacing) +
-                         " m: expected a spacing >= 0 m (0: no line test)");
-  }
   o.model_check.sleeper_spacing = a.sleeper_spacing;
+  WithFitFlags([&] { o.Validate(); });
   for (const std::string& b : a.bounds) o.bounds.push_back(ParseBound(b));
   return o;
 }

@@ -6,10 +6,15 @@
 #ifndef IDENTIFY_FIT_OPTIONS_H_
 #define IDENTIFY_FIT_OPTIONS_H_
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "option_names.h"
+#include "railid/core/error.h"
 #include "railid/identification/fit.h"
 
 namespace CLI {
@@ -38,6 +43,31 @@ void AddFitArguments(CLI::App& cmd, FitArguments& a);
 /// option when a value is invalid. --start is applied to the dataset
 /// (LoadFitDataset), not here.
 FitOptions ToFitOptions(const FitArguments& a);
+
+/// The --band argument: nullopt when not given; InputError (--band) unless
+/// two frequencies 0 <= F_LO < F_HI [Hz].
+std::optional<std::array<double, 2>> BandArgument(
+    const std::vector<double>& band);
+
+/// The fields of FitOptions (and LoadFitDataset's "start") with the flags
+/// above that set them.
+const FieldFlags& FitFieldFlags();
+
+/// f(), an InputError naming a field of `field_to_flag` renamed to its flag.
+template <typename F>
+auto CallWithFlags(const FieldFlags& field_to_flag, F&& f) -> decltype(f()) {
+  try {
+    return f();
+  } catch (const InputError& e) {
+    throw WithFlags(e, field_to_flag);
+  }
+}
+
+/// CallWithFlags(FitFieldFlags(), f).
+template <typename F>
+auto WithFitFlags(F&& f) -> decltype(f()) {
+  return CallWithFlags(FitFieldFlags(), std::forward<F>(f));
+}
 
 }  // namespace railid::cli
 

@@ -12,8 +12,11 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "fit_options.h"
+#include "option_names.h"
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/distributed/task_map.h"
@@ -27,6 +30,22 @@ namespace {
 
 // More threads than this is a typing error, not a machine.
 constexpr int kMaxThreads = 1024;
+
+// The library's option fields -> the flags of this command.
+const FieldFlags& ProfileFlags() {
+  static const FieldFlags flags = {{"window", "--window"},
+                                   {"step", "--step"},
+                                   {"chain", "--chain"},
+                                   {"free", "--free"},
+                                   {"band_hz", "--band"},
+                                   {"global_evaluations", "--evaluations"}};
+  return flags;
+}
+
+template <typename F>
+auto WithProfileFlags(F&& f) -> decltype(f()) {
+  return CallWithFlags(ProfileFlags(), std::forward<F>(f));
+}
 
 struct Options {
   std::string dataset_path;
@@ -63,12 +82,14 @@ void RunMpi(const Options& a,
   }
   MpiSession session;
   const std::optional<std::string> validated = ShareFromRoot([&] {
-    PlanLineProfile(LoadDatasetFile(a.dataset_path, load), o);
+    const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+    WithProfileFlags([&] { return PlanLineProfile(dataset, o); });
     return std::string();
   });
   if (!validated) return;  // rank 0 reports the error
   const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
-  const ProfilePlan plan = PlanLineProfile(dataset, o);
+  const ProfilePlan plan =
+      WithProfileFlags([&] { return PlanLineProfile(dataset, o); });
   const int windows = static_cast<int>(plan.windows.size());
   const int chains = ChainCount(windows, o.chain);
   if (IsRootRank() && !a.quiet) {
@@ -83,7 +104,10 @@ void RunMpi(const Options& a,
   int done = 0;
   const std::vector<std::string> parts = MpiMap(
       chains,
-      [&](int c) { return FitChainToJsonText(dataset, plan, c, o); },
+      [&](int c) {
+        return WithProfileFlags(
+            [&] { return FitChainToJsonText(dataset, plan, c, o); });
+      },
       [&](int c, const std::string&) {
         if (a.quiet) return;
         std::fprintf(stderr,
@@ -117,16 +141,10 @@ void Run(const Options& a) {
                          "\": expected local (each chain starts from the "
                          "dataset's values) or global (from a global search)");
   }
-  if (!a.band.empty()) {
-    if (a.band.size() != 2 || !(a.band[0] >= 0.0 && a.band[0] < a.band[1]))
-      throw InputError(
-          "", "--band", "expected F_LO,F_HI in Hz with 0 <= F_LO < F_HI");
-    o.fit.band_hz = std::array<double, 2>{a.band[0], a.band[1]};
-  }
-  if (a.evaluations < 1 || a.evaluations > 1000000)
-    throw InputError("", "--evaluations", "expected 1..1e6 evaluations");
+  o.fit.band_hz = BandArgument(a.band);
   o.fit.global_evaluations = a.evaluations;
   o.fit.seed = a.seed;
+  WithProfileFlags([&] { o.fit.Validate(); });
   RequireInRange(a.poor_nrmse, 0.0, 1e3, "--poor-nrmse", "0 < nrmse [-]");
   o.poor_nrmse = a.poor_nrmse;
   o.fallback = !a.no_fallback;
@@ -165,10 +183,11 @@ void Run(const Options& a) {
                                 dataset.record.sample_rate);
   }
   const bool progress = !a.quiet && (a.verbose || ::isatty(2));
-  const LineProfileSummary s =
-      FitLineProfile(dataset, o, a.threads, [&](const std::string& line) {
-        if (progress) std::cerr << "identify profile: " << line << "\n";
-      });
+  const LineProfileSummary s = WithProfileFlags([&] {
+    return FitLineProfile(dataset, o, a.threads, [&](const std::string& line) {
+      if (progress) std::cerr << "identify profile: " << line << "\n";
+    });
+  });
   const nlohmann::ordered_json result = LineProfileToJson(s, o, dataset);
   if (!a.plot_dir.empty()) std::filesystem::create_directories(a.plot_dir);
   WriteResult(result.dump(2) + "\n", a.out_path);

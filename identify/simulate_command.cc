@@ -12,6 +12,7 @@
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
+#include "railid/data/band.h"
 #include "railid/fe/fe_support.h"
 #include "railid/io/fe_support_json.h"
 #include "railid/io/dataset_json.h"
@@ -151,8 +152,7 @@ void Run(const Options& a) {
       throw InputError(
           "", "--band", "expected two frequencies F_LO,F_HI in Hz");
     o.band_hz = std::array<double, 2>{a.band[0], a.band[1]};
-    if (!(a.band[0] >= 0.0 && a.band[0] < a.band[1] &&
-          a.band[1] <= a.rate / 2.0)) {
+    if (CheckBand(*o.band_hz, a.rate) != BandFault::kNone) {
       throw InputError("",
                        "--band",
                        FormatNumber(a.band[0]) + "," + FormatNumber(a.band[1]) +

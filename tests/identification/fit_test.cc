@@ -11,6 +11,7 @@
 #include <cmath>
 #include <filesystem>
 
+#include "railid/io/dataset_json.h"
 #include "railid/io/fit_json.h"
 #include "railid/io/params_json.h"
 #include "railid/workflows/simulate.h"
@@ -41,8 +42,8 @@ void ExpectRecovered(const FitSummary& r, double tolerance) {
   const std::array<double, 4> truth = TruthValues();
   for (int m = 0; m < 4; ++m) {
     EXPECT_NEAR(r.estimate[m] / truth[m], 1.0, tolerance)
-        << r.free[m].name << ": " << r.termination;
-    EXPECT_TRUE(r.identifiable[m]) << r.free[m].name;
+        << r.free[m].name << ": " << r.local.termination.ToString();
+    EXPECT_TRUE(r.uncertainty.identifiable[m]) << r.free[m].name;
   }
 }
 
@@ -63,7 +64,7 @@ TEST(Fit, LocalRecoversEveryParameterFromFactorTwoOff) {
   o.method = FitMethod::kLocal;
   const FitSummary r = Fit(d, o);
   ExpectRecovered(r, kRecoveryTolerance);
-  for (double nrmse : r.nrmse_time) EXPECT_LT(nrmse, 1e-5);
+  for (double nrmse : r.quality.nrmse_time) EXPECT_LT(nrmse, 1e-5);
 }
 
 TEST(Fit, GlobalRecoversEveryParameterFromBoundsOnly) {
@@ -81,8 +82,9 @@ TEST(Fit, GlobalRecoversEveryParameterFromBoundsOnly) {
   d.params.contact.sH = truth[2] / 4.0;
   d.params.contact.kH = truth[3] * 4.0;
   const FitSummary r = Fit(d, o);
-  EXPECT_EQ(r.global_algorithm, "direct_l");
-  EXPECT_GT(r.global_evaluations, 0);
+  EXPECT_EQ(ToString(r.global.algorithm), std::string("direct_l"));
+  EXPECT_TRUE(r.global.ran);
+  EXPECT_GT(r.global.evaluations, 0);
   ExpectRecovered(r, kRecoveryTolerance);
 }
 
@@ -98,15 +100,18 @@ TEST(Fit, NoisyEstimatesLieWithinThreeStandardErrors) {
     double truth = 0.0;
     for (const auto& [name, value] : d.truth)
       if (name == r.free[m].name) truth = value;
-    ASSERT_TRUE(r.identifiable[m]) << r.free[m].name;
-    EXPECT_LT(std::abs(r.estimate[m] - truth), 3.0 * r.std_error[m])
-        << r.free[m].name << " " << r.estimate[m] << " +- " << r.std_error[m];
-    EXPECT_LT(r.ci95[m][0], r.estimate[m]);
-    EXPECT_GT(r.ci95[m][1], r.estimate[m]);
+    ASSERT_TRUE(r.uncertainty.identifiable[m]) << r.free[m].name;
+    EXPECT_LT(std::abs(r.estimate[m] - truth),
+              3.0 * r.uncertainty.std_error[m])
+        << r.free[m].name << " " << r.estimate[m] << " +- "
+        << r.uncertainty.std_error[m];
+    EXPECT_LT(r.uncertainty.ci95[m][0], r.estimate[m]);
+    EXPECT_GT(r.uncertainty.ci95[m][1], r.estimate[m]);
   }
   // The record was made by the model being fitted: its residual is the
   // noise, and the result says so.
-  EXPECT_FALSE(r.model_check.mismatch) << r.model_check.verdict;
+  EXPECT_FALSE(r.quality.model_check.mismatch)
+      << r.quality.model_check.verdict;
   const auto json = FitSummaryToJson(r, d);
   EXPECT_EQ(json["model_check"]["verdict"], "consistent with noise");
   EXPECT_EQ(json["model_check"]["wheel_correlation"]["pairs"].size(), 6u);
@@ -121,9 +126,10 @@ TEST(Fit, ContactDampingIsNotIdentifiableBelow100Hz) {
   o.band_hz = std::array<double, 2>{2.0, 100.0};
   const FitSummary r = Fit(d, o);
   ASSERT_EQ(r.free[3].name, "kH");
-  EXPECT_FALSE(r.identifiable[3]) << r.identifiability_notes[3];
-  EXPECT_FALSE(r.identifiability_notes[3].empty());
-  EXPECT_TRUE(r.identifiable[0]) << "s is informed by the P2 band";
+  EXPECT_FALSE(r.uncertainty.identifiable[3])
+      << r.uncertainty.identifiability_notes[3];
+  EXPECT_FALSE(r.uncertainty.identifiability_notes[3].empty());
+  EXPECT_TRUE(r.uncertainty.identifiable[0]) << "s is informed by the P2 band";
 }
 
 // Acceptance item 3 (docs/identification.md, "Validation"): from s x 10,
@@ -160,7 +166,8 @@ TEST(Fit, LocalFallsIntoTheRigidTrackMinimumGlobalFindsTheTruth) {
   o.method = FitMethod::kLocal;
   const FitSummary local = Fit(d, o);
   ASSERT_EQ(local.free[0].name, "s");
-  EXPECT_THAT(local.termination, StartsWith("CONVERGENCE"));
+  EXPECT_EQ(local.local.termination.kind, TerminationKind::kConverged);
+  EXPECT_THAT(local.local.termination.ToString(), StartsWith("CONVERGENCE"));
   EXPECT_GT(local.estimate[0], kWrongStiffnessFactor * truth[0]);
   const Parameters<double> p = Truth();
   const double f_wheelset =
@@ -176,7 +183,7 @@ TEST(Fit, LocalFallsIntoTheRigidTrackMinimumGlobalFindsTheTruth) {
               {"kH", {0.0, 1e6}}};
   const FitSummary global = Fit(d, o);
   ExpectRecovered(global, kRecoveryTolerance);
-  EXPECT_GT(local.cost, kWrongCostRatio * global.cost);
+  EXPECT_GT(local.local.cost, kWrongCostRatio * global.local.cost);
 }
 
 TEST(FitCommand, BadDatasetsExitTwoWithoutOutput) {
@@ -206,7 +213,7 @@ TEST(Fit, BadFreeNamesAndBandsAreInputErrors) {
   FitOptions o;
   o.free = {"s", "sh"};
   const InputError typo = testing::CatchInputError([&] { Fit(d, o); });
-  EXPECT_EQ(typo.where(), "--free");
+  EXPECT_EQ(typo.where(), "free");  // the field; the CLI names --free
   EXPECT_THAT(typo.detail(), HasSubstr("did you mean sH"));
   o.free = {"l1"};
   EXPECT_THAT(testing::CatchInputError([&] { Fit(d, o); }).detail(),

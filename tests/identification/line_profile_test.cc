@@ -68,13 +68,13 @@ TEST(SplitWindows, BadOptionsNameTheOptionValueAndUnit) {
     const char* option;
     const char* text;
   } cases[] = {
-      {0.0, 10.0, 2.0, "--window", "0 m: expected a window length > 0 m"},
-      {-5.0, 10.0, 2.0, "--window", "-5 m"},
-      {30.0, 0.0, 2.0, "--step", "0 m: expected a step > 0 m"},
-      {30.0, 40.0, 2.0, "--step", "40 m is longer than the window (30 m)"},
-      {20.0, 10.0, 2.0, "--window", "expected at least 256 samples"},
-      {30.0, 10.0, 0.5, "--window", "at least two of its periods, 4 s"},
-      {120.0, 10.0, 2.0, "--window", "longer than the record (100 m"},
+      {0.0, 10.0, 2.0, "window", "0 m: expected a window length > 0 m"},
+      {-5.0, 10.0, 2.0, "window", "-5 m"},
+      {30.0, 0.0, 2.0, "step", "0 m: expected a step > 0 m"},
+      {30.0, 40.0, 2.0, "step", "40 m is longer than the window (30 m)"},
+      {20.0, 10.0, 2.0, "window", "expected at least 256 samples"},
+      {30.0, 10.0, 0.5, "window", "at least two of its periods, 4 s"},
+      {120.0, 10.0, 2.0, "window", "longer than the record (100 m"},
   };
   for (const Case& c : cases) {
     const InputError e = testing::CatchInputError(
@@ -161,7 +161,7 @@ TEST(LineProfile, FindsTheSoftSpotOfAnFeRecord) {
   double soft_from = NAN, soft_to = NAN;  // detected edges [m]
   for (std::size_t k = 0; k < s.windows.size(); ++k) {
     const WindowResult& r = s.windows[k];
-    ASSERT_EQ(r.status, "ok") << r.reason;
+    ASSERT_EQ(r.status, WindowStatus::kOk) << r.reason;
     const double est = r.estimate[0];
     const double lo = r.window.x_start + l_min - kInfluenceLength;
     const double hi = r.window.x_end + l_max + kInfluenceLength;

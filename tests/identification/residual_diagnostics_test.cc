@@ -174,7 +174,7 @@ TEST(ResidualDiagnostics, NoisyExactEngineRecordIsConsistentWithNoise) {
       << (diag.notes.empty() ? "" : diag.notes[0]);
   EXPECT_TRUE(diag.flat && diag.no_lines && diag.independent);
   // The median-based noise level is the fit's sigma (same white noise).
-  for (double sigma : diag.noise_sigma) EXPECT_NEAR(sigma / r.sigma, 1.0, 0.1);
+  for (double sigma : diag.noise_sigma) EXPECT_NEAR(sigma / r.uncertainty.sigma, 1.0, 0.1);
 }
 
 TEST(ResidualDiagnostics, FeRecordGivesTheEquivalentStiffnessAndAMismatch) {
@@ -230,10 +230,10 @@ TEST(ResidualDiagnostics, FeRecordGivesTheEquivalentStiffnessAndAMismatch) {
       eq.k,
       st.s,
       st.k,
-      r.nrmse_time[0],
-      r.nrmse_time[1],
-      r.nrmse_time[2],
-      r.nrmse_time[3]);
+      r.quality.nrmse_time[0],
+      r.quality.nrmse_time[1],
+      r.quality.nrmse_time[2],
+      r.quality.nrmse_time[3]);
   EXPECT_NEAR(r.estimate[0] / eq.s, 1.0, kEquivalentStiffnessTolerance);
 
   const ResidualDiagnostics diag = DiagnoseResidual(spectrum, {});

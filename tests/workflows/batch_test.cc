@@ -91,7 +91,7 @@ TEST(PlanBatch, RejectsDuplicateStemsEmptyListsAndOutputsOverInputs) {
                              dir.Path("out/batch.json"));
   const std::string over = dir.File("data/over.txt", "../out/batch.json\n");
   e = testing::CatchInputError([&] { PlanBatch(over, dir.Path("out"), {}); });
-  EXPECT_EQ(e.where(), "--out");
+  EXPECT_EQ(e.where(), "out_dir");  // the argument; the CLI names --out
 
   e = testing::CatchInputError(
       [&] { PlanBatch(dir.Path("data/missing.txt"), dir.Path("out"), {}); });
@@ -128,12 +128,15 @@ TEST(Batch, AFitStoppedByItsIterationLimitIsReportedNotThrown) {
 }
 
 TEST(Batch, StatusFollowsCeresTerminationType) {
-  EXPECT_EQ(FitStatus("CONVERGENCE: Function tolerance reached."), "converged");
-  EXPECT_EQ(FitStatus("NO_CONVERGENCE: Maximum number of iterations reached."),
+  const auto status = [](const std::string& termination) {
+    return std::string(ToString(BatchStatusOfTermination(termination)));
+  };
+  EXPECT_EQ(status("CONVERGENCE: Function tolerance reached."), "converged");
+  EXPECT_EQ(status("NO_CONVERGENCE: Maximum number of iterations reached."),
             "not converged");
-  EXPECT_EQ(FitStatus("FAILURE: Residual and Jacobian evaluation failed."),
+  EXPECT_EQ(status("FAILURE: Residual and Jacobian evaluation failed."),
             "failed");
-  EXPECT_EQ(FitStatus(""), "failed");
+  EXPECT_EQ(status(""), "failed");
 }
 
 }  // namespace

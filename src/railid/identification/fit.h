@@ -31,7 +31,8 @@ const char* ToString(GlobalAlgorithm algorithm);
 const char* ToString(FitLoss loss);
 
 struct FitOptions {
-  /// Free parameters; empty: the dataset's fit block, then s, k, sH, kH.
+  /// Free parameters; empty: the dataset's fit block, then
+  /// DefaultFreeParameters() (s, k, sH, kH).
   std::vector<std::string> free;
   /// Bounds overriding the dataset's and the built-in ones.
   std::vector<std::pair<std::string, std::array<double, 2>>> bounds;
@@ -39,7 +40,7 @@ struct FitOptions {
   /// parameter, local otherwise.
   std::optional<FitMethod> method;
   GlobalAlgorithm algorithm = GlobalAlgorithm::kDirectL;  ///< NLopt search
-  int global_evaluations = 400;  ///< budget of the global search
+  int global_evaluations = 400;  ///< budget of the global search, 1..1e6
   uint64_t seed = 1;             ///< NLopt's seed (stochastic algorithms)
   /// Residual band [Hz]; nullopt: the dataset's, then 2-800 Hz.
   std::optional<std::array<double, 2>> band_hz;
@@ -53,43 +54,93 @@ struct FitOptions {
   ResidualDiagnosticsOptions model_check;
   /// Called with one line per iteration / global stage (may be empty).
   std::function<void(const std::string&)> progress;
+
+  /// The checks that need no dataset: InputError whose where() is the field
+  /// ("global_evaluations", "model_check.sleeper_spacing"). Fit and
+  /// CheckFitInputs call it; the band is checked against the record there.
+  void Validate() const;
+};
+
+/// How the last Ceres stage ended: Ceres' TerminationType as our own kind.
+enum class TerminationKind {
+  kConverged,      ///< ceres::CONVERGENCE
+  kNoConvergence,  ///< ceres::NO_CONVERGENCE (the iteration limit)
+  kFailure,        ///< any other (ceres::FAILURE; no user callback stops)
+};
+/// Ceres' names: "CONVERGENCE", "NO_CONVERGENCE", "FAILURE".
+const char* ToString(TerminationKind kind);
+/// "local", "global".
+const char* ToString(FitMethod method);
+
+struct FitTermination {
+  TerminationKind kind = TerminationKind::kFailure;
+  std::string message;  ///< Ceres' message
+  /// "CONVERGENCE: <message>", as the result files record it.
+  std::string ToString() const;
+};
+
+/// The NLopt search on the normalised box (FitMethod::kGlobal only).
+struct GlobalStage {
+  bool ran = false;  ///< false: no global search (local method)
+  GlobalAlgorithm algorithm = GlobalAlgorithm::kDirectL;
+  int evaluations = 0;       ///< band-power evaluations it used
+  std::vector<double> best;  ///< best point, paper values [unit]
+  double cost = 0.0;         ///< its band-power cost [N^2]
+};
+
+/// The Ceres stages (band power, record, robust record).
+struct LocalStage {
+  FitTermination termination;        ///< of the last stage
+  int iterations = 0;                ///< all stages
+  double cost = 0.0;                 ///< 0.5 sum e^2 at the optimum [N^2]
+  std::vector<double> cost_history;  ///< per Ceres iteration [N^2]
+  FitLoss loss = FitLoss::kNone;     ///< of the last stage
+};
+
+/// The covariance of the estimate and what it says.
+struct Uncertainty {
+  bool covariance_ok = false;  ///< ceres::Covariance succeeded
+  double sigma = 0.0;  ///< noise estimate sqrt(2 cost / (m - p)) [N]
+  std::vector<double> std_error;  ///< [unit]; NaN where not identifiable
+  std::vector<std::array<double, 2>> ci95;  ///< 95 % intervals [unit]
+  std::vector<std::vector<double>> correlation;  ///< [-]; NaN: unknown
+  std::vector<bool> identifiable;
+  std::vector<std::string> identifiability_notes;  ///< why not, per name
+};
+
+/// How well the estimate explains the record.
+struct FitQuality {
+  std::array<double, 4> nrmse_time{};  ///< rms(F - F_model) / rms(F - mean)
+  /// Whiteness, sleeper-line and wheel-correlation tests of the residual.
+  ResidualDiagnostics model_check;
+  /// Modelled total forces at the estimate, full band [N] (for plots).
+  std::array<std::vector<double>, 4> model_record;
 };
 
 struct FitSummary {
   std::vector<FreeParameter> free;
-  std::vector<double> initial;    ///< paper values at the start
-  std::vector<double> estimate;   ///< paper values at the optimum
-  std::vector<double> std_error;  ///< [unit]; NaN where not identifiable
-  std::vector<std::array<double, 2>> ci95;  ///< 95 % intervals [unit]
-  std::vector<std::vector<double>> correlation;
-  std::vector<bool> identifiable;
-  std::vector<std::string> identifiability_notes;  ///< why not, per name
-  bool covariance_ok = false;  ///< ceres::Covariance succeeded
-  double cost = 0.0;           ///< 0.5 sum e^2 at the optimum [N^2]
-  double sigma = 0.0;          ///< noise estimate sqrt(2 cost / (m - p)) [N]
-  int num_residuals = 0;
-  std::string termination;  ///< Ceres' termination type and message
-  int iterations = 0;
-  int evaluations = 0;  ///< residual evaluations (all stages)
-  /// Wall time [s]; on stderr only, so that result files are reproducible.
-  double time_s = 0.0;
+  std::vector<double> initial;   ///< paper values at the start [unit]
+  std::vector<double> estimate;  ///< paper values at the optimum [unit]
   FitMethod method = FitMethod::kLocal;
-  uint64_t seed = 1;             ///< FitOptions::seed (recorded in the result)
-  std::string global_algorithm;  ///< "" when no global search ran
-  int global_evaluations = 0;
-  std::vector<double> global_best;  ///< paper values
-  double global_cost = 0.0;
-  std::array<double, 4> nrmse_time{};  ///< rms(F - F_model) / rms(F - mean)
-  std::array<double, 2> band_hz{};
+  uint64_t seed = 1;  ///< FitOptions::seed (recorded in the result)
+  GlobalStage global;
+  LocalStage local;
+  Uncertainty uncertainty;
+  FitQuality quality;
+  int num_residuals = 0;           ///< record residuals m
+  int evaluations = 0;             ///< residual evaluations (all stages)
+  std::array<double, 2> band_hz{};  ///< residual band [Hz]
   double lead_in = 0.0;            ///< [s]
   std::vector<std::string> notes;  ///< remarks (short lead-in, ...)
-  /// Whiteness, sleeper-line and wheel-correlation tests of the residual.
-  ResidualDiagnostics model_check;
-  std::vector<double> cost_history;  ///< per Ceres iteration
-  std::string loss;
+  /// Wall time [s]; on stderr only, so that result files are reproducible.
+  double time_s = 0.0;
   Parameters<double> params;  ///< the dataset's, estimates substituted
-  /// Modelled total forces at the estimate, full band [N] (for plots).
-  std::array<std::vector<double>, 4> model_record;
+
+  /// The human summary `identify fit` prints: method, effort, noise, nrmse,
+  /// one line per estimate, the model check and its notes, each
+  /// '\n'-terminated; detail lines start with a blank, the others are the
+  /// ones a caller may prefix with its name.
+  std::string BriefReport() const;
 };
 
 /// Checks the free names, bounds and band of a fit of `dataset` without
@@ -98,9 +149,9 @@ struct FitSummary {
 std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
                                           const FitOptions& options);
 
-/// Fits `dataset`. Bad names, bounds, bands or datasets are InputErrors
-/// (`free_where` names where the free list came from: "--free" or
-/// "/fit/free").
+/// Fits `dataset`. Bad names, bounds, bands or datasets are InputErrors; one
+/// about an option names its FitOptions field ("free", "bounds", "band_hz"),
+/// one from the dataset's fit block its file and JSON pointer.
 FitSummary Fit(const Dataset& dataset, const FitOptions& options);
 
 }  // namespace railid

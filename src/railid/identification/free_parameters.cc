@@ -27,6 +27,11 @@ double FreeParameter::Slope(double u) const {
   return log_scale ? Value(u) * std::log(upper / lower) : upper - lower;
 }
 
+const std::vector<std::string>& DefaultFreeParameters() {
+  static const std::vector<std::string> names = {"s", "k", "sH", "kH"};
+  return names;
+}
+
 std::optional<std::array<double, 2>> DefaultBounds(const std::string& name,
                                                    double value) {
   if (name == "s") return std::array<double, 2>{1e6, 1e10};

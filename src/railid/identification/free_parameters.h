@@ -44,6 +44,10 @@ struct FreeParameter {
   double Slope(double u) const;
 };
 
+/// The free set of a fit, and the truth of a simulated record, when nothing
+/// names one: s, k, sH, kH, the track and contact parameters a record informs.
+const std::vector<std::string>& DefaultFreeParameters();
+
 /// Built-in plausible bounds (docs/identification.md): s [1e6, 1e10] N/m^2,
 /// k [1e2, 1e7] N s/m^2, sH [1e8, 1e11] N/m, kH [0, 1e6] N s/m; any other
 /// positive parameter [value / 10, 10 value]. nullopt when there is no

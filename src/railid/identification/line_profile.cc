@@ -111,10 +111,15 @@ Dataset WindowDataset(const Dataset& dataset,
   return sub;
 }
 
-// Why a local fit is poor ("" when it is not).
-std::string PoorFit(const FitSummary& s, double poor_nrmse) {
-  if (s.termination.rfind("CONVERGENCE", 0) != 0) {
-    return "the local fit did not converge (" + s.termination + ")";
+// Why a local fit is poor (kNone when it is not).
+WindowFallback PoorFit(const FitSummary& s, double poor_nrmse) {
+  WindowFallback out;
+  const FitTermination& termination = s.local.termination;
+  if (termination.kind != TerminationKind::kConverged) {
+    out.reason = FallbackReason::kNotConverged;
+    out.detail =
+        "the local fit did not converge (" + termination.ToString() + ")";
+    return out;
   }
   for (std::size_t m = 0; m < s.free.size(); ++m) {
     // A linear parameter (lower bound 0, a damping) at 0 is the physical
@@ -122,33 +127,49 @@ std::string PoorFit(const FitSummary& s, double poor_nrmse) {
     const bool at_lower =
         s.free[m].log_scale && !(s.estimate[m] > s.free[m].lower);
     if (at_lower || !(s.estimate[m] < s.free[m].upper)) {
-      return s.free[m].name + " = " + Number(s.estimate[m]) + " " +
-             s.free[m].unit + " is at or beyond its bounds [" +
-             Number(s.free[m].lower) + ", " + Number(s.free[m].upper) + "]";
+      out.reason = FallbackReason::kAtBound;
+      out.detail = s.free[m].name + " = " + Number(s.estimate[m]) + " " +
+                   s.free[m].unit + " is at or beyond its bounds [" +
+                   Number(s.free[m].lower) + ", " + Number(s.free[m].upper) +
+                   "]";
+      return out;
     }
   }
-  const double worst =
-      *std::max_element(s.nrmse_time.begin(), s.nrmse_time.end());
+  const std::array<double, 4>& nrmse = s.quality.nrmse_time;
+  const double worst = *std::max_element(nrmse.begin(), nrmse.end());
   if (!(worst <= poor_nrmse)) {
-    return "nrmse " + Number(worst) + " above " + Number(poor_nrmse);
+    out.reason = FallbackReason::kNrmseTooLarge;
+    out.detail = "nrmse " + Number(worst) + " above " + Number(poor_nrmse);
   }
-  return "";
+  return out;
 }
 
 void Fill(const FitSummary& s, WindowResult* r) {
   r->estimate = s.estimate;
-  r->std_error = s.std_error;
-  r->ci95 = s.ci95;
-  r->identifiable = s.identifiable;
-  r->nrmse = s.nrmse_time;
-  r->model_check = s.model_check.verdict;
-  r->termination = s.termination;
-  r->iterations = s.iterations;
-  r->method = s.method == FitMethod::kGlobal ? "global" : "local";
-  r->cost = s.cost;
+  r->std_error = s.uncertainty.std_error;
+  r->ci95 = s.uncertainty.ci95;
+  r->identifiable = s.uncertainty.identifiable;
+  r->nrmse = s.quality.nrmse_time;
+  r->model_check = s.quality.model_check.verdict;
+  r->termination = s.local.termination;
+  r->iterations = s.local.iterations;
+  r->method = s.method;
+  r->cost = s.local.cost;
 }
 
 }  // namespace
+
+const char* ToString(WindowStatus status) {
+  switch (status) {
+    case WindowStatus::kOk:
+      return "ok";
+    case WindowStatus::kBadData:
+      return "bad_data";
+    case WindowStatus::kFailed:
+      return "failed";
+  }
+  return "?";
+}
 
 std::vector<ProfileWindow> SplitWindows(const ForceRecord& record,
                                         double v,
@@ -158,18 +179,18 @@ std::vector<ProfileWindow> SplitWindows(const ForceRecord& record,
   if (!(window > 0.0) || !std::isfinite(window)) {
     throw InputError(
         "",
-        "--window",
+        "window",
         Number(window) + " m: expected a window length > 0 m along the track");
   }
   if (!(step > 0.0) || !std::isfinite(step)) {
     throw InputError(
         "",
-        "--step",
+        "step",
         Number(step) + " m: expected a step > 0 m along the track");
   }
   if (step > window) {
     throw InputError("",
-                     "--step",
+                     "step",
                      Number(step) + " m is longer than the window (" +
                          Number(window) +
                          " m): expected 0 < step <= window, so that the "
@@ -182,7 +203,7 @@ std::vector<ProfileWindow> SplitWindows(const ForceRecord& record,
   if (window_samples < static_cast<double>(kMinWindowSamples)) {
     throw InputError(
         "",
-        "--window",
+        "window",
         Number(window) + " m holds " + Number(std::floor(window_samples)) +
             " samples at v = " + Number(v) + " m/s and " +
             Number(record.sample_rate) + " Hz: expected at least " +
@@ -193,7 +214,7 @@ std::vector<ProfileWindow> SplitWindows(const ForceRecord& record,
   }
   if (band_lo_hz > 0.0 && window / v < 2.0 / band_lo_hz) {
     throw InputError("",
-                     "--window",
+                     "window",
                      Number(window) + " m lasts " + Number(window / v) +
                          " s at v = " + Number(v) +
                          " m/s: the fit band starts at " + Number(band_lo_hz) +
@@ -206,7 +227,7 @@ std::vector<ProfileWindow> SplitWindows(const ForceRecord& record,
   const double length = static_cast<double>(n) / per_metre;
   if (window > length) {
     throw InputError("",
-                     "--window",
+                     "window",
                      Number(window) + " m is longer than the record (" +
                          Number(length) + " m of track at v = " + Number(v) +
                          " m/s): expected a window within the record");
@@ -289,7 +310,7 @@ ProfilePlan PlanLineProfile(const Dataset& dataset,
                             const LineProfileOptions& options) {
   if (options.chain < 1) {
     throw InputError("",
-                     "--chain",
+                     "chain",
                      std::to_string(options.chain) +
                          ": expected at least 1 window per warm-start chain");
   }
@@ -367,7 +388,7 @@ std::vector<WindowResult> FitChain(
     r.reason = CheckWindowData(
         dataset.record, dataset.params.v, r.window, plan.static_load);
     if (!r.reason.empty()) {
-      r.status = "bad_data";
+      r.status = WindowStatus::kBadData;
     } else {
       const Dataset sub = WindowDataset(
           dataset, plan, r.window, start, options.fit.residual.oversampling);
@@ -378,15 +399,15 @@ std::vector<WindowResult> FitChain(
                       : options.fit.method.value_or(FitMethod::kLocal);
       try {
         FitSummary kept = Fit(sub, o);
-        const std::string poor = PoorFit(kept, options.poor_nrmse);
-        if (!poor.empty() && options.fallback &&
+        WindowFallback poor = PoorFit(kept, options.poor_nrmse);
+        if (poor.reason != FallbackReason::kNone && options.fallback &&
             kept.method == FitMethod::kLocal) {
           o.method = FitMethod::kGlobal;
           FitSummary global = Fit(sub, o);
-          r.fallback = "global";
-          r.fallback_reason = poor;
-          const bool better = global.cost < kept.cost;
-          r.fallback_kept = better ? "global" : "local";
+          r.fallback = std::move(poor);
+          r.fallback.ran = true;
+          const bool better = global.local.cost < kept.local.cost;
+          r.fallback.kept = better ? FitMethod::kGlobal : FitMethod::kLocal;
           if (better) kept = std::move(global);
         }
         Fill(kept, &r);
@@ -399,7 +420,7 @@ std::vector<WindowResult> FitChain(
         }
         warm = true;
       } catch (const InputError& e) {
-        r.status = "failed";
+        r.status = WindowStatus::kFailed;
         r.reason = e.what();
       }
     }
@@ -439,9 +460,9 @@ LineProfileSummary FitLineProfile(
                   r.window.index,
                   r.window.x_start,
                   r.window.x_end,
-                  r.status.c_str(),
-                  r.fallback.empty() ? "" : ", global fallback",
-                  r.status == "ok" ? "" : (": " + r.reason).c_str(),
+                  ToString(r.status),
+                  r.fallback.ran ? ", global fallback" : "",
+                  r.status == WindowStatus::kOk ? "" : (": " + r.reason).c_str(),
                   r.time_s);
     progress(line);
   };
@@ -450,10 +471,10 @@ LineProfileSummary FitLineProfile(
   });
   for (std::vector<WindowResult>& chain : by_chain) {
     for (WindowResult& r : chain) {
-      if (r.status == "ok") ++out.ok;
-      if (r.status == "bad_data") ++out.bad_data;
-      if (r.status == "failed") ++out.failed;
-      if (!r.fallback.empty()) ++out.fallbacks;
+      if (r.status == WindowStatus::kOk) ++out.ok;
+      if (r.status == WindowStatus::kBadData) ++out.bad_data;
+      if (r.status == WindowStatus::kFailed) ++out.failed;
+      if (r.fallback.ran) ++out.fallbacks;
       out.windows.push_back(std::move(r));
     }
   }

@@ -61,7 +61,8 @@ struct ProfileWindow {
   std::size_t samples = 0;
 };
 
-/// The windows of a record. InputError (option names "--window", "--step")
+/// The windows of a record. InputError (where() the option field "window"
+/// or "step")
 /// for window <= 0, step <= 0, step > window, a window of fewer than
 /// kMinWindowSamples samples or shorter than two periods of the band's
 /// lower edge `band_lo_hz`, or a record shorter than one window.
@@ -71,31 +72,50 @@ std::vector<ProfileWindow> SplitWindows(const ForceRecord& record,
                                         double step,
                                         double band_lo_hz);
 
+/// How a window ended.
+enum class WindowStatus {
+  kOk,       ///< fitted
+  kBadData,  ///< not fitted: its samples cannot be (WindowResult::reason)
+  kFailed,   ///< the fit threw an input error for it (WindowResult::reason)
+};
+/// "ok", "bad_data", "failed" (as the result files record it).
+const char* ToString(WindowStatus status);
+
+/// Why a local fit is poor and is rerun by the global method.
+enum class FallbackReason {
+  kNone,           ///< it is not poor
+  kNotConverged,   ///< Ceres did not converge
+  kAtBound,        ///< an estimate at or beyond its bounds
+  kNrmseTooLarge,  ///< nrmse above LineProfileOptions::poor_nrmse
+};
+
+/// The global rerun of a poor local fit.
+struct WindowFallback {
+  bool ran = false;  ///< the local fit was poor and the global one ran
+  FallbackReason reason = FallbackReason::kNone;
+  std::string detail;  ///< the reason in words, with the values
+  /// The fit kept: the one of lower cost.
+  FitMethod kept = FitMethod::kLocal;
+};
+
 /// Result of one window.
 struct WindowResult {
   ProfileWindow window;
-  /// "ok"; "bad_data" (not fitted: `reason`); "failed" (the fit threw an
-  /// input error for this window: `reason`).
-  std::string status = "ok";
-  std::string reason;
+  WindowStatus status = WindowStatus::kOk;
+  std::string reason;  ///< why it is bad_data or failed ("" when ok)
   std::vector<std::string> names;  ///< free parameters (paper names)
   std::vector<std::string> units;
   std::vector<double> start;      ///< values the fit started from
-  std::vector<double> estimate;   ///< empty unless status is "ok"
+  std::vector<double> estimate;   ///< empty unless status is kOk
   std::vector<double> std_error;  ///< NaN where not identifiable
   std::vector<std::array<double, 2>> ci95;
   std::vector<bool> identifiable;
   std::array<double, 4> nrmse{};
   std::string model_check;  ///< the residual test's verdict
-  std::string termination;
+  FitTermination termination;
   int iterations = 0;
-  std::string method;  ///< "local" or "global" (of the kept fit)
-  /// "global" when the local fit was poor and the global method reran it;
-  /// `fallback_reason` says why, `fallback_kept` which fit was kept (the one
-  /// of lower cost).
-  std::string fallback;
-  std::string fallback_reason;
-  std::string fallback_kept;
+  FitMethod method = FitMethod::kLocal;  ///< of the kept fit
+  WindowFallback fallback;
   double cost = 0.0;    ///< [N^2]
   double time_s = 0.0;  ///< wall-clock time of the window's fit(s)
 };
@@ -123,7 +143,8 @@ struct ProfilePlan {
 };
 
 /// Validates the options against the dataset (InputError naming the
-/// option) and plans the run.
+/// option field: "chain", "window", "step", or the FitOptions fields of
+/// CheckFitInputs) and plans the run.
 ProfilePlan PlanLineProfile(const Dataset& dataset,
                             const LineProfileOptions& options);
 

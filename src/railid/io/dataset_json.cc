@@ -18,6 +18,7 @@
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
+#include "railid/data/band.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/json_input.h"
 #include "railid/io/params_json.h"
@@ -458,7 +459,9 @@ Dataset DatasetFromJson(const json& j,
   if (j.contains("fit")) {
     dataset.fit = ReadFit(j.at("fit"), root.Child("fit"));
     const double nyquist = dataset.record.sample_rate / 2.0;
-    if (dataset.fit->band_hz && (*dataset.fit->band_hz)[1] > nyquist) {
+    if (dataset.fit->band_hz &&
+        CheckBand(*dataset.fit->band_hz, dataset.record.sample_rate) ==
+            BandFault::kAboveNyquist) {
       root.Child("fit").Child("band_hz").Child(1).Fail(
           FormatNumber((*dataset.fit->band_hz)[1]) +
           " Hz is above the record's Nyquist frequency " +

@@ -74,17 +74,18 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
   out["format"] = "railid-fit/1";
   out["dataset"] = dataset.file;
   const std::size_t n = s.free.size();
+  const Uncertainty& u = s.uncertainty;
   json names = json::array(), estimates, std_error, ci95, identifiable, notes,
        initial, bounds, truth = json::object();
   for (std::size_t m = 0; m < n; ++m) {
     const std::string& name = s.free[m].name;
     names.push_back(name);
     estimates[name] = Number(s.estimate[m]);
-    std_error[name] = Number(s.std_error[m]);
-    ci95[name] = json::array({Number(s.ci95[m][0]), Number(s.ci95[m][1])});
-    identifiable[name] = static_cast<bool>(s.identifiable[m]);
-    if (!s.identifiability_notes[m].empty())
-      notes[name] = s.identifiability_notes[m];
+    std_error[name] = Number(u.std_error[m]);
+    ci95[name] = json::array({Number(u.ci95[m][0]), Number(u.ci95[m][1])});
+    identifiable[name] = static_cast<bool>(u.identifiable[m]);
+    if (!u.identifiability_notes[m].empty())
+      notes[name] = u.identifiability_notes[m];
     initial[name] = s.initial[m];
     bounds[name] = json::array({s.free[m].lower, s.free[m].upper});
     for (const auto& [truth_name, value] : dataset.truth) {
@@ -101,7 +102,7 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
   out["std_error"] = std_error;
   out["ci95"] = ci95;
   json correlation = json::array();
-  for (const auto& row : s.correlation) {
+  for (const auto& row : u.correlation) {
     json r = json::array();
     for (double x : row) r.push_back(Number(x));
     correlation.push_back(r);
@@ -113,34 +114,41 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
   out["bounds"] = bounds;
   if (!truth.empty()) out["truth"] = truth;
   if (!s.notes.empty()) out["notes"] = s.notes;
-  out["cost"] = s.cost;
-  out["sigma"] = s.sigma;
+  out["cost"] = s.local.cost;
+  out["sigma"] = u.sigma;
   out["num_residuals"] = s.num_residuals;
-  out["loss"] = s.loss;
-  out["method"] = s.method == FitMethod::kGlobal ? "global" : "local";
+  out["loss"] = ToString(s.local.loss);
+  out["method"] = ToString(s.method);
   out["seed"] = s.seed;
-  out["termination"] = s.termination;
-  out["iterations"] = s.iterations;
+  out["termination"] = s.local.termination.ToString();
+  out["iterations"] = s.local.iterations;
   out["evaluations"] = s.evaluations;
-  if (!s.global_algorithm.empty()) {
+  if (s.global.ran) {
     json best;
-    for (std::size_t m = 0; m < n; ++m) best[s.free[m].name] = s.global_best[m];
-    out["global"] = {{"algorithm", s.global_algorithm},
-                     {"evaluations", s.global_evaluations},
-                     {"best_cost_band_power", s.global_cost},
+    for (std::size_t m = 0; m < n; ++m) best[s.free[m].name] = s.global.best[m];
+    out["global"] = {{"algorithm", ToString(s.global.algorithm)},
+                     {"evaluations", s.global.evaluations},
+                     {"best_cost_band_power", s.global.cost},
                      {"best", best}};
   }
+  const std::array<double, 4>& nrmse = s.quality.nrmse_time;
   out["fit_quality"] = {{"nrmse_time",
-                         json::array({s.nrmse_time[0],
-                                      s.nrmse_time[1],
-                                      s.nrmse_time[2],
-                                      s.nrmse_time[3]})},
+                         json::array({nrmse[0], nrmse[1], nrmse[2], nrmse[3]})},
                         {"band_hz", json::array({s.band_hz[0], s.band_hz[1]})},
                         {"lead_in_s", s.lead_in}};
-  out["model_check"] = ModelCheckToJson(s.model_check);
-  out["cost_history"] = s.cost_history;
+  out["model_check"] = ModelCheckToJson(s.quality.model_check);
+  out["cost_history"] = s.local.cost_history;
   out["params"] = ParametersToJson(s.params);
   return out;
+}
+
+nlohmann::ordered_json FitModelToJson(const FitSummary& summary,
+                                      const Dataset& dataset) {
+  nlohmann::ordered_json model;
+  model["format"] = kFitModelFormat;
+  model["sample_rate"] = dataset.record.sample_rate;
+  model["contact_force"] = summary.quality.model_record;
+  return model;
 }
 
 }  // namespace railid

@@ -15,6 +15,14 @@ namespace railid {
 nlohmann::ordered_json FitSummaryToJson(const FitSummary& summary,
                                         const Dataset& dataset);
 
+inline constexpr const char* kFitModelFormat = "railid-fit-model/1";
+
+/// The modelled contact forces at the estimate, format railid-fit-model/1
+/// (what tools/plot_fit.py draws beside the record): the record's sample
+/// rate and the four wheels' full-band forces [N].
+nlohmann::ordered_json FitModelToJson(const FitSummary& summary,
+                                      const Dataset& dataset);
+
 }  // namespace railid
 
 #endif  // RAILID_IO_FIT_JSON_H_

@@ -15,10 +15,6 @@ using json = nlohmann::ordered_json;
 // NaN and infinities are not JSON: they become null.
 json Number(double x) { return std::isfinite(x) ? json(x) : json(); }
 
-std::string MethodName(const std::optional<FitMethod>& method) {
-  return method.value_or(FitMethod::kLocal) == FitMethod::kGlobal ? "global"
-                                                                  : "local";
-}
 
 }  // namespace
 
@@ -28,13 +24,13 @@ json WindowResultToJson(const WindowResult& r) {
   out["x_start"] = r.window.x_start;
   out["x_end"] = r.window.x_end;
   out["samples"] = r.window.samples;
-  out["status"] = r.status;
+  out["status"] = ToString(r.status);
   if (!r.reason.empty()) out["reason"] = r.reason;
   json start = json::object();
   for (std::size_t m = 0; m < r.names.size(); ++m)
     start[r.names[m]] = Number(r.start[m]);
   out["start"] = std::move(start);
-  if (r.status != "ok") return out;
+  if (r.status != WindowStatus::kOk) return out;
   json estimates = json::object(), std_error = json::object(),
        ci95 = json::object(), identifiable = json::object();
   for (std::size_t m = 0; m < r.names.size(); ++m) {
@@ -54,14 +50,14 @@ json WindowResultToJson(const WindowResult& r) {
                                       Number(r.nrmse[2]),
                                       Number(r.nrmse[3])})},
                         {"model_check", r.model_check},
-                        {"termination", r.termination},
+                        {"termination", r.termination.ToString()},
                         {"iterations", r.iterations},
                         {"cost", Number(r.cost)}};
-  out["method"] = r.method;
-  if (!r.fallback.empty()) {
-    out["fallback"] = r.fallback;
-    out["fallback_reason"] = r.fallback_reason;
-    out["fallback_kept"] = r.fallback_kept;
+  out["method"] = ToString(r.method);
+  if (r.fallback.ran) {
+    out["fallback"] = ToString(FitMethod::kGlobal);
+    out["fallback_reason"] = r.fallback.detail;
+    out["fallback_kept"] = ToString(r.fallback.kept);
   }
   return out;
 }
@@ -78,7 +74,7 @@ json LineProfileToJson(const LineProfileSummary& s,
   options["step_m"] = o.step;
   options["chain"] = o.chain;
   options["free"] = s.plan.free;
-  options["method"] = MethodName(o.fit.method);
+  options["method"] = ToString(o.fit.method.value_or(FitMethod::kLocal));
   options["seed"] = o.fit.seed;
   if (o.fit.band_hz) {
     options["band_hz"] = *o.fit.band_hz;
@@ -130,9 +126,9 @@ json LineProfileFromChainTexts(const ProfilePlan& plan,
   for (const std::string& text : chains) {
     for (json& w : json::parse(text)) {
       const std::string status = w.at("status").get<std::string>();
-      ok += status == "ok";
-      bad_data += status == "bad_data";
-      failed += status == "failed";
+      ok += status == ToString(WindowStatus::kOk);
+      bad_data += status == ToString(WindowStatus::kBadData);
+      failed += status == ToString(WindowStatus::kFailed);
       fallbacks += w.contains("fallback");
       windows.push_back(std::move(w));
     }

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "railid/workflows/batch.h"
 
-#include <ceres/types.h>
-
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -14,7 +12,6 @@
 #include "railid/workflows/fit_input.h"
 #include "railid/io/fit_json.h"
 #include "railid/io/atomic_file.h"
-#include "railid/io/json_input.h"
 
 namespace railid {
 namespace {
@@ -32,9 +29,6 @@ std::string Trim(const std::string& s) {
 
 std::string LineWhere(int line) { return "line " + std::to_string(line); }
 
-std::string OutputPath(const BatchPlan& plan, const std::string& name) {
-  return (fs::path(plan.out_dir) / name).string();
-}
 
 }  // namespace
 
@@ -105,54 +99,14 @@ BatchPlan PlanBatch(const std::string& list_file,
   if (fs::exists(out_dir, error) && !fs::is_directory(out_dir, error)) {
     throw InputError(
         "",
-        "--out",
+        "out_dir",
         out_dir + " exists and is not a folder: expected a folder");
   }
   std::vector<std::string> inputs = {list_file};
   for (const BatchEntry& e : plan.entries) inputs.push_back(e.dataset);
   for (const BatchEntry& e : plan.entries)
-    CheckOutputIsNotAnInput(OutputPath(plan, e.output), inputs, "--out");
-  CheckOutputIsNotAnInput(OutputPath(plan, kSummaryFile), inputs, "--out");
-  return plan;
-}
-
-// The termination string starts with the type's name (fit.cc).
-std::string FitStatus(const std::string& termination) {
-  const auto starts = [&](ceres::TerminationType type) {
-    const std::string name = ceres::TerminationTypeToString(type);
-    return termination.compare(0, name.size() + 1, name + ":") == 0;
-  };
-  if (starts(ceres::CONVERGENCE)) return "converged";
-  if (starts(ceres::NO_CONVERGENCE)) return "not converged";
-  return "failed";
-}
-
-std::string BatchPlanToJson(const BatchPlan& plan) {
-  nlohmann::ordered_json j;
-  j["list_file"] = plan.list_file;
-  j["out_dir"] = plan.out_dir;
-  j["start"] = plan.start;
-  j["entries"] = nlohmann::ordered_json::array();
-  for (const BatchEntry& e : plan.entries) {
-    j["entries"].push_back(
-        {{"dataset", e.dataset}, {"line", e.line}, {"output", e.output}});
-  }
-  return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
-}
-
-BatchPlan BatchPlanFromJson(const std::string& text) {
-  const nlohmann::json j = ParseJsonText(text, "batch plan");
-  BatchPlan plan;
-  plan.list_file = j.at("list_file").get<std::string>();
-  plan.out_dir = j.at("out_dir").get<std::string>();
-  plan.start = j.at("start").get<std::vector<std::string>>();
-  for (const nlohmann::json& e : j.at("entries")) {
-    BatchEntry entry;
-    entry.dataset = e.at("dataset").get<std::string>();
-    entry.line = e.at("line").get<int>();
-    entry.output = e.at("output").get<std::string>();
-    plan.entries.push_back(entry);
-  }
+    CheckOutputIsNotAnInput(BatchOutputPath(plan, e.output), inputs, "out_dir");
+  CheckOutputIsNotAnInput(BatchOutputPath(plan, kSummaryFile), inputs, "out_dir");
   return plan;
 }
 
@@ -166,41 +120,6 @@ std::string FitBatchEntry(const BatchPlan& plan,
   return FitSummaryToJson(summary, dataset).dump(2) + "\n";
 }
 
-nlohmann::ordered_json BatchSummaryToJson(const BatchPlan& plan,
-                                          const std::vector<std::string>& fits,
-                                          uint64_t seed) {
-  using json = nlohmann::ordered_json;
-  RAILID_CHECK(
-      fits.size() == plan.entries.size(),
-      fits.size() << " results for " << plan.entries.size() << " datasets");
-  json datasets = json::array();
-  int converged = 0;
-  for (std::size_t k = 0; k < fits.size(); ++k) {
-    const nlohmann::json fit =
-        ParseJsonText(fits[k], OutputPath(plan, plan.entries[k].output));
-    const std::string termination = fit.at("termination").get<std::string>();
-    const std::string status = FitStatus(termination);
-    if (status == "converged") ++converged;
-    datasets.push_back(
-        {{"dataset", plan.entries[k].dataset},
-         {"line", plan.entries[k].line},
-         {"output", plan.entries[k].output},
-         {"status", status},
-         {"termination", termination},
-         {"method", fit.at("method").get<std::string>()},
-         {"model_check",
-          fit.at("model_check").at("verdict").get<std::string>()},
-         {"seed", seed}});
-  }
-  json out;
-  out["format"] = kBatchFormat;
-  out["list"] = plan.list_file;
-  out["count"] = fits.size();
-  out["converged"] = converged;
-  out["datasets"] = datasets;
-  return out;
-}
-
 void WriteBatch(const BatchPlan& plan,
                 const std::vector<std::string>& fits,
                 const nlohmann::ordered_json& summary) {
@@ -212,13 +131,13 @@ void WriteBatch(const BatchPlan& plan,
   if (error) {
     throw InputError(
         "",
-        "--out",
+        "out_dir",
         "cannot create the folder " + plan.out_dir + ": " + error.message());
   }
   for (std::size_t k = 0; k < fits.size(); ++k)
-    WriteFileAtomically(OutputPath(plan, plan.entries[k].output), fits[k]);
+    WriteFileAtomically(BatchOutputPath(plan, plan.entries[k].output), fits[k]);
   // Last, so that its presence says the batch is complete.
-  WriteFileAtomically(OutputPath(plan, kSummaryFile), summary.dump(2) + "\n");
+  WriteFileAtomically(BatchOutputPath(plan, kSummaryFile), summary.dump(2) + "\n");
 }
 
 }  // namespace railid

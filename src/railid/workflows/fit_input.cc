@@ -9,7 +9,7 @@ namespace railid {
 Dataset LoadFitDataset(const std::string& path,
                        const std::vector<std::string>& start) {
   Dataset dataset = LoadDatasetFile(path);
-  dataset.params = ApplyParameterOverrides(dataset.params, start, "--start");
+  dataset.params = ApplyParameterOverrides(dataset.params, start, "start");
   if (!dataset.irregularity) {
     throw InputError(
         path, "/irregularity", DescribeDatasetCapabilities(dataset));

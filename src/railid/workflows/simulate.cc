@@ -8,6 +8,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/identification/free_parameters.h"
 
 namespace railid {
 namespace {
@@ -213,8 +214,7 @@ SimulationResult Simulate(const Parameters<double>& params,
     generator.irregularity_seed = spec->seed;
   d.generator = generator;
   const std::vector<std::string> truth =
-      o.truth.empty() ? std::vector<std::string>{"s", "k", "sH", "kH"}
-                      : o.truth;
+      o.truth.empty() ? DefaultFreeParameters() : o.truth;
   Parameters<double> copy = params;
   for (const std::string& name : truth)
     d.truth.emplace_back(name, ParameterByIndex(copy, ParameterIndex(name)));
