@@ -111,7 +111,7 @@ TEST(Fit, NoisyEstimatesLieWithinThreeStandardErrors) {
   // The record was made by the model being fitted: its residual is the
   // noise, and the result says so.
   EXPECT_FALSE(r.quality.model_check.mismatch)
-      << r.quality.model_check.verdict;
+      << ToString(r.quality.model_check.verdict);
   const auto json = FitSummaryToJson(r, d);
   EXPECT_EQ(json["model_check"]["verdict"], "consistent with noise");
   EXPECT_EQ(json["model_check"]["wheel_correlation"]["pairs"].size(), 6u);

@@ -18,6 +18,7 @@
 
 #include "railid/fe/fe_equivalent.h"
 #include "railid/identification/fit.h"
+#include "railid/io/dataset_json.h"
 #include "testing/synthetic_dataset.h"
 
 namespace railid {
@@ -54,7 +55,7 @@ TEST(ResidualDiagnostics, WhiteNoiseIsConsistentWithNoise) {
         DiagnoseResidual(WhiteNoise(&rng), ResidualDiagnosticsOptions());
     alarms += d.mismatch;
     if (draw == 0) {
-      EXPECT_EQ(d.verdict, "consistent with noise");
+      EXPECT_EQ(d.verdict, ModelVerdict::kConsistentWithNoise);
       EXPECT_TRUE(d.notes.empty());
       for (double sigma : d.noise_sigma) EXPECT_NEAR(sigma / 100.0, 1.0, 0.1);
       // 83.3 .. 666.7 Hz: 750 Hz +- 10 % leaves the band.
@@ -71,7 +72,7 @@ TEST(ResidualDiagnostics, TooFewBinsAreNotTestedRatherThanJudged) {
   for (auto& e : s.e) e.resize(40);  // 2-12 Hz of a 4 s record
   const ResidualDiagnostics d =
       DiagnoseResidual(s, ResidualDiagnosticsOptions());
-  EXPECT_EQ(d.verdict, "not tested");
+  EXPECT_EQ(d.verdict, ModelVerdict::kNotTested);
   EXPECT_FALSE(d.mismatch);
   ASSERT_EQ(d.notes.size(), 1u);
   EXPECT_NE(d.notes[0].find("40 frequency bins"), std::string::npos);
@@ -139,7 +140,7 @@ void Print(const ResidualDiagnostics& d) {
       "%s: worst band wheel %d %.4g-%.4g Hz %.3gx (limit %.3g); strongest "
       "line %.3gx (limit %.3g); largest |rho| %.3g (limit %.3g); "
       "unexplained %.3g %.3g %.3g %.3g\n",
-      d.verdict.c_str(),
+      ToString(d.verdict),
       b.wheel + 1,
       b.f_lo,
       b.f_hi,
@@ -170,7 +171,7 @@ TEST(ResidualDiagnostics, NoisyExactEngineRecordIsConsistentWithNoise) {
   const FitSummary r = Fit(d, o);
   const ResidualDiagnostics diag = Diagnose(d, r);
   Print(diag);
-  EXPECT_EQ(diag.verdict, "consistent with noise")
+  EXPECT_EQ(diag.verdict, ModelVerdict::kConsistentWithNoise)
       << (diag.notes.empty() ? "" : diag.notes[0]);
   EXPECT_TRUE(diag.flat && diag.no_lines && diag.independent);
   // The median-based noise level is the fit's sigma (same white noise).
@@ -239,7 +240,7 @@ TEST(ResidualDiagnostics, FeRecordGivesTheEquivalentStiffnessAndAMismatch) {
   const ResidualDiagnostics diag = DiagnoseResidual(spectrum, {});
   Print(diag);
   for (const std::string& note : diag.notes) std::printf("%s\n", note.c_str());
-  EXPECT_EQ(diag.verdict, "model mismatch");
+  EXPECT_EQ(diag.verdict, ModelVerdict::kModelMismatch);
   EXPECT_FALSE(diag.no_lines) << "the sleeper-passing line";
   EXPECT_FALSE(diag.flat);
 }

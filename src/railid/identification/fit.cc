@@ -286,7 +286,8 @@ std::string FitSummary::BriefReport() const {
                   uncertainty.ci95[m][1]);
     out += line + why + "\n";
   }
-  out += "model check: " + quality.model_check.verdict + "\n";
+  out += std::string("model check: ") + ToString(quality.model_check.verdict) +
+         "\n";
   for (const std::string& note : quality.model_check.notes)
     out += "  " + note + "\n";
   return out;

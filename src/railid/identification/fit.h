@@ -3,7 +3,7 @@
 // normalised parameter box, then Ceres Levenberg-Marquardt on the record
 // residual (record_residual.h), then the covariance (ceres::Covariance),
 // confidence intervals, identifiability and fit quality
-// (docs/identification.md).
+// (docs/identification.md). One stage per function: fit_stages.h.
 #ifndef RAILID_IDENTIFICATION_FIT_H_
 #define RAILID_IDENTIFICATION_FIT_H_
 
@@ -82,7 +82,7 @@ struct FitTermination {
 /// The NLopt search on the normalised box (FitMethod::kGlobal only).
 struct GlobalStage {
   bool ran = false;  ///< false: no global search (local method)
-  GlobalAlgorithm algorithm = GlobalAlgorithm::kDirectL;
+  GlobalAlgorithm algorithm = GlobalAlgorithm::kDirectL;  ///< the one run
   int evaluations = 0;       ///< band-power evaluations it used
   std::vector<double> best;  ///< best point, paper values [unit]
   double cost = 0.0;         ///< its band-power cost [N^2]
@@ -104,7 +104,7 @@ struct Uncertainty {
   std::vector<double> std_error;  ///< [unit]; NaN where not identifiable
   std::vector<std::array<double, 2>> ci95;  ///< 95 % intervals [unit]
   std::vector<std::vector<double>> correlation;  ///< [-]; NaN: unknown
-  std::vector<bool> identifiable;
+  std::vector<bool> identifiable;  ///< per free parameter
   std::vector<std::string> identifiability_notes;  ///< why not, per name
 };
 
@@ -118,15 +118,15 @@ struct FitQuality {
 };
 
 struct FitSummary {
-  std::vector<FreeParameter> free;
+  std::vector<FreeParameter> free;  ///< the resolved free set, in order
   std::vector<double> initial;   ///< paper values at the start [unit]
   std::vector<double> estimate;  ///< paper values at the optimum [unit]
   FitMethod method = FitMethod::kLocal;
   uint64_t seed = 1;  ///< FitOptions::seed (recorded in the result)
-  GlobalStage global;
-  LocalStage local;
-  Uncertainty uncertainty;
-  FitQuality quality;
+  GlobalStage global;       ///< the NLopt search (global method only)
+  LocalStage local;         ///< the Ceres stages
+  Uncertainty uncertainty;  ///< errors, intervals, identifiability
+  FitQuality quality;       ///< nrmse, model check, modelled record
   int num_residuals = 0;           ///< record residuals m
   int evaluations = 0;             ///< residual evaluations (all stages)
   std::array<double, 2> band_hz{};  ///< residual band [Hz]

@@ -111,7 +111,7 @@ struct WindowResult {
   std::vector<std::array<double, 2>> ci95;
   std::vector<bool> identifiable;
   std::array<double, 4> nrmse{};
-  std::string model_check;  ///< the residual test's verdict
+  ModelVerdict model_check = ModelVerdict::kNotTested;  ///< residual tests
   FitTermination termination;
   int iterations = 0;
   FitMethod method = FitMethod::kLocal;  ///< of the kept fit

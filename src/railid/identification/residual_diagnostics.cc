@@ -325,7 +325,7 @@ ResidualDiagnostics DiagnoseResidual(const ResidualSpectrum& s,
   d.sleeper_spacing = o.sleeper_spacing;
   if (s.bins() < 2 * o.band_min_bins) {
     // A short record or narrow band: a verdict would rest on too few bins.
-    d.verdict = "not tested";
+    d.verdict = ModelVerdict::kNotTested;
     d.notes.push_back("the band holds " + std::to_string(s.bins()) +
                       " frequency bins, fewer than the " +
                       std::to_string(2 * o.band_min_bins) +
@@ -351,8 +351,21 @@ ResidualDiagnostics DiagnoseResidual(const ResidualSpectrum& s,
   CheckLines(s, power, o, &d);
   CheckPairs(s, power, o, &d);
   d.mismatch = !(d.flat && d.no_lines && d.independent);
-  d.verdict = d.mismatch ? "model mismatch" : "consistent with noise";
+  d.verdict = d.mismatch ? ModelVerdict::kModelMismatch
+                         : ModelVerdict::kConsistentWithNoise;
   return d;
+}
+
+const char* ToString(ModelVerdict verdict) {
+  switch (verdict) {
+    case ModelVerdict::kNotTested:
+      return "not tested";
+    case ModelVerdict::kConsistentWithNoise:
+      return "consistent with noise";
+    case ModelVerdict::kModelMismatch:
+      return "model mismatch";
+  }
+  return "?";
 }
 
 ResidualDiagnostics DiagnoseFit(const RecordResidual& residual,

@@ -104,12 +104,20 @@ struct PairCheck {
   double lag_s = 0.0;        ///< where (b behind a for lag > 0) [s]
 };
 
+/// What the tests say of the model.
+enum class ModelVerdict {
+  kNotTested,            ///< too few frequency bins for the tests
+  kConsistentWithNoise,  ///< every test passed
+  kModelMismatch,        ///< a test failed
+};
+/// "not tested", "consistent with noise", "model mismatch".
+const char* ToString(ModelVerdict verdict);
+
 struct ResidualDiagnostics {
   bool mismatch = false;
   double false_alarm = 0.0;      ///< of each test (the options') [-]
   double sleeper_spacing = 0.0;  ///< a of the line test, 0: none [m]
-  /// "consistent with noise", "model mismatch" or "not tested".
-  std::string verdict;
+  ModelVerdict verdict = ModelVerdict::kNotTested;
   std::vector<std::string> notes;       ///< one line per failed test, readable
   std::array<double, 4> noise_sigma{};  ///< median-based sigma [N]
   std::array<double, 4> residual_sigma{};  ///< rms of the components [N]

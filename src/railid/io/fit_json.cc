@@ -18,7 +18,7 @@ nlohmann::ordered_json Number(double x) {
 nlohmann::ordered_json ModelCheckToJson(const ResidualDiagnostics& d) {
   using json = nlohmann::ordered_json;
   json out;
-  out["verdict"] = d.verdict;
+  out["verdict"] = ToString(d.verdict);
   out["mismatch"] = d.mismatch;
   out["false_alarm"] = d.false_alarm;
   out["notes"] = d.notes;
@@ -29,7 +29,7 @@ nlohmann::ordered_json ModelCheckToJson(const ResidualDiagnostics& d) {
   out["noise_sigma"] = four(d.noise_sigma);
   out["residual_sigma"] = four(d.residual_sigma);
   out["unexplained_fraction"] = four(d.unexplained_fraction);
-  if (d.verdict == "not tested") return out;
+  if (d.verdict == ModelVerdict::kNotTested) return out;
   const BandCheck& b = d.worst_band;
   out["flatness"] = {{"passed", d.flat},
                      {"wheel", b.wheel + 1},

@@ -49,7 +49,7 @@ json WindowResultToJson(const WindowResult& r) {
                                       Number(r.nrmse[1]),
                                       Number(r.nrmse[2]),
                                       Number(r.nrmse[3])})},
-                        {"model_check", r.model_check},
+                        {"model_check", ToString(r.model_check)},
                         {"termination", r.termination.ToString()},
                         {"iterations", r.iterations},
                         {"cost", Number(r.cost)}};
