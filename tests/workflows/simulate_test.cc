@@ -13,6 +13,7 @@
 #include <filesystem>
 
 #include "railid/coupled/static_solution.h"
+#include "railid/io/dataset_json.h"
 #include "railid/io/params_json.h"
 #include "railid/response/frf.h"
 #include "testing/cli_runner.h"
