@@ -174,8 +174,8 @@ std::unique_ptr<ceres::Problem> RunLocalStages(
                                {ResidualKind::kRecord, FitLoss::kNone}};
   if (options.loss != FitLoss::kNone)
     stages.push_back({ResidualKind::kRecord, options.loss});
-  const int dof = std::max(
-      1, residual.num_residuals() - static_cast<int>(free.size()));
+  const int dof =
+      std::max(1, residual.num_residuals() - static_cast<int>(free.size()));
   std::unique_ptr<ceres::Problem> problem;
   for (std::size_t k = 0; k < stages.size(); ++k) {
     problem.reset();  // one problem on u at a time

@@ -47,10 +47,9 @@ void RankAnalysis(const RecordResidual& residual,
   out->identifiable.assign(n, true);
   out->identifiability_notes.assign(n, "");
   if (!residual.Evaluate(u.data(), e.data(), J.data())) return;
-  const Eigen::Map<const Eigen::Matrix<double,
-                                       Eigen::Dynamic,
-                                       Eigen::Dynamic,
-                                       Eigen::RowMajor>>
+  const Eigen::Map<
+      const Eigen::
+          Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
       Jm(J.data(), residual.num_residuals(), n);
   Eigen::MatrixXd JtJ = Jm.transpose() * Jm;
   Eigen::VectorXd d = JtJ.diagonal().cwiseSqrt();
@@ -97,8 +96,8 @@ void Intervals(const std::vector<FreeParameter>& free,
     const double se = f.Slope(u[m]) * se_u;
     if (f.log_scale) {
       const double se_log = std::log(f.upper / f.lower) * se_u;
-      out->ci95.push_back({value * std::exp(-1.96 * se_log),
-                           value * std::exp(1.96 * se_log)});
+      out->ci95.push_back(
+          {value * std::exp(-1.96 * se_log), value * std::exp(1.96 * se_log)});
     } else {
       out->ci95.push_back({value - 1.96 * se, value + 1.96 * se});
     }
