@@ -8,6 +8,7 @@
 
 #include "railid/coupled/characteristic.h"
 #include "railid/design/quantities.h"
+#include "railid/design/quantity_functions.h"
 #include "railid/response/fast_frf.h"
 #include "railid/response/frf.h"
 
@@ -124,6 +125,28 @@ bool CarbodyAccelerationVariances(const QuantitySpec& spec,
     if (spec.wb_weighting) s *= std::pow(WbWeighting(f[k]), 2);
     for (int i = 0; i < 3; ++i) (*variance)[i] += std::norm(a[i]) * s;
   }
+  return true;
+}
+
+bool WheelForceRmsAt(const QuantityAt& at, double* value, std::string* why) {
+  std::array<double, 4> var{};
+  if (!WheelForceVariances(at.spec, at.p, &var, why)) return false;
+  // wheel_force_rms: sqrt of the mean variance; wheel_force_max_rms: the
+  // largest wheel's rms.
+  *value = at.spec.kind == QuantityKind::kWheelForceRms
+               ? std::sqrt((var[0] + var[1] + var[2] + var[3]) / 4.0)
+               : std::sqrt(*std::max_element(var.begin(), var.end()));
+  return true;
+}
+
+bool CarbodyAccelerationRmsAt(const QuantityAt& at,
+                              double* value,
+                              std::string* why) {
+  std::array<double, 3> var{};
+  if (!CarbodyAccelerationVariances(at.spec, at.p, &var, why)) return false;
+  const int pick = static_cast<int>(at.spec.position);
+  *value = pick < 3 ? std::sqrt(var[pick])
+                    : std::sqrt(*std::max_element(var.begin(), var.end()));
   return true;
 }
 

@@ -6,8 +6,12 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <utility>
 
+#include "railid/core/check.h"
 #include "railid/coupled/static_solution.h"
+#include "railid/design/quantity_functions.h"
+#include "railid/design/quantity_table.h"
 #include "railid/spectrum/stability.h"
 
 namespace railid {
@@ -38,33 +42,14 @@ Spectrum SpectrumAt(const Parameters<double>& p,
   return ComputeSpectrum(at, options);
 }
 
-// Least damping ratio or the named mode's frequency from one spectrum.
-bool SpectrumValue(const QuantitySpec& spec,
-                   const Spectrum& s,
-                   double* value,
-                   std::string* why) {
-  if (!s.certified) {
-    *why = "spectrum not certified (" + s.message + ")";
-    return false;
-  }
-  *value = kNaN;
-  for (const CoupledMode& m : s.modes) {
-    if (m.frequency_hz < spec.band_hz[0] || m.frequency_hz > spec.band_hz[1])
-      continue;
-    if (spec.kind == QuantityKind::kMinDampingRatio) {
-      if (!(*value <= m.damping_ratio)) *value = m.damping_ratio;
-    } else if (m.name == spec.mode_name) {
-      *value = m.frequency_hz;  // modes are sorted by frequency: the lowest
-      return true;
-    }
-  }
-  if (std::isnan(*value)) {
-    *why = spec.kind == QuantityKind::kMinDampingRatio
-               ? "no mode in the band"
-               : "no " + spec.mode_name + " mode in the band";
-    return false;
-  }
-  return true;
+// Whether the spectrum can be trusted; *why when not.
+bool Certified(const Spectrum& s, std::string* why) {
+  if (!s.certified) *why = "spectrum not certified (" + s.message + ")";
+  return s.certified;
+}
+
+bool InBand(const QuantitySpec& spec, const CoupledMode& m) {
+  return m.frequency_hz >= spec.band_hz[0] && m.frequency_hz <= spec.band_hz[1];
 }
 
 // Largest static compression of the chosen springs (statically determinate
@@ -95,21 +80,32 @@ double StaticDeflection(const QuantitySpec& spec, const Parameters<double>& p) {
   return out;
 }
 
-void Aggregate(const QuantitySpec& spec, QuantityValue* q) {
-  if (!q->ok) return;
-  switch (spec.kind) {
-    case QuantityKind::kMinDampingRatio:
+void Aggregate(QuantityAggregate aggregate, QuantityValue* q) {
+  switch (aggregate) {
+    case QuantityAggregate::kMin:
       q->value = *std::min_element(q->values.begin(), q->values.end());
       break;
-    case QuantityKind::kWheelForceRms:
-    case QuantityKind::kWheelForceMaxRms:
-    case QuantityKind::kCarbodyAccelerationRms:
+    case QuantityAggregate::kMax:
       q->value = *std::max_element(q->values.begin(), q->values.end());
       break;
-    default:
+    case QuantityAggregate::kFirst:
       q->value = q->values.front();
       break;
   }
+}
+
+// A speed-independent quantity: one evaluation of p as it is.
+QuantityValue EvaluateOnce(const QuantitySpec& spec,
+                           const Parameters<double>& p,
+                           const SpectrumSet* spectra,
+                           QuantityValue q) {
+  double value = kNaN;
+  std::string why;
+  q.ok = EvaluationFunction(spec.kind)({spec, p, spectra}, &value, &why);
+  q.value = value;
+  q.values = {value};
+  if (!q.ok) q.message = why;
+  return q;
 }
 
 }  // namespace
@@ -133,67 +129,96 @@ std::vector<double> QuantitySpeeds(const QuantitySpec& spec,
 }
 
 bool UsesSpectrum(const QuantitySpec& spec) {
-  return spec.kind == QuantityKind::kMinDampingRatio ||
-         spec.kind == QuantityKind::kModalFrequency;
+  return QuantityInfoOf(spec).evaluation == QuantityEvaluation::kSpectrum;
+}
+
+QuantityFunction EvaluationFunction(QuantityKind kind) {
+  // One row per QuantityKind (quantity_table.h).
+  static const std::pair<QuantityKind, QuantityFunction> kFunctions[] = {
+      {QuantityKind::kMinDampingRatio, &MinDampingRatioAt},
+      {QuantityKind::kCriticalSpeed, &CriticalSpeedOf},
+      {QuantityKind::kWheelForceRms, &WheelForceRmsAt},
+      {QuantityKind::kWheelForceMaxRms, &WheelForceRmsAt},
+      {QuantityKind::kCarbodyAccelerationRms, &CarbodyAccelerationRmsAt},
+      {QuantityKind::kModalFrequency, &ModalFrequencyAt},
+      {QuantityKind::kStaticSuspensionDeflection,
+       &StaticSuspensionDeflectionOf},
+  };
+  for (const auto& [k, function] : kFunctions) {
+    if (k == kind) return function;
+  }
+  RAILID_CHECK(
+      false,
+      "no evaluation function for quantity kind " << static_cast<int>(kind));
+  return nullptr;
+}
+
+bool MinDampingRatioAt(const QuantityAt& at, double* value, std::string* why) {
+  const Spectrum s = SpectrumAt(at.p, at.p.v, at.spec.band_hz[1], at.spectra);
+  if (!Certified(s, why)) return false;
+  *value = kNaN;
+  for (const CoupledMode& m : s.modes) {
+    if (InBand(at.spec, m) && !(*value <= m.damping_ratio))
+      *value = m.damping_ratio;
+  }
+  if (std::isnan(*value)) *why = "no mode in the band";
+  return !std::isnan(*value);
+}
+
+bool ModalFrequencyAt(const QuantityAt& at, double* value, std::string* why) {
+  const Spectrum s = SpectrumAt(at.p, at.p.v, at.spec.band_hz[1], at.spectra);
+  if (!Certified(s, why)) return false;
+  for (const CoupledMode& m : s.modes) {
+    if (InBand(at.spec, m) && m.name == at.spec.mode_name) {
+      *value = m.frequency_hz;  // modes are sorted by frequency: the lowest
+      return true;
+    }
+  }
+  *why = "no " + at.spec.mode_name + " mode in the band";
+  return false;
+}
+
+bool CriticalSpeedOf(const QuantityAt& at, double* value, std::string* why) {
+  StabilityOptions options;
+  options.v_min = at.spec.v_min;
+  options.v_max = at.spec.v_max;
+  options.steps = at.spec.steps;
+  options.spectrum.fmax_hz = at.spec.band_hz[1];
+  const StabilityResult r = ComputeStability(at.p, options);
+  if (!r.all_certified) {
+    *why = "a spectrum of the speed grid is not certified";
+    return false;
+  }
+  *value = r.critical_speed ? *r.critical_speed
+                            : std::numeric_limits<double>::infinity();
+  return true;
+}
+
+bool StaticSuspensionDeflectionOf(const QuantityAt& at,
+                                  double* value,
+                                  std::string* why) {
+  *value = StaticDeflection(at.spec, at.p);
+  if (!std::isfinite(*value)) *why = "static solution not finite";
+  return std::isfinite(*value);
 }
 
 QuantityValue EvaluateQuantity(const QuantitySpec& spec,
                                const Parameters<double>& p,
                                const std::vector<double>& study_speeds,
                                const SpectrumSet* spectra) {
+  const QuantityInfo& info = QuantityInfoOf(spec);
   QuantityValue q;
   q.name = QuantityName(spec);
-  if (spec.kind == QuantityKind::kCriticalSpeed) {
-    StabilityOptions options;
-    options.v_min = spec.v_min;
-    options.v_max = spec.v_max;
-    options.steps = spec.steps;
-    options.spectrum.fmax_hz = spec.band_hz[1];
-    const StabilityResult r = ComputeStability(p, options);
-    if (!r.all_certified) {
-      q.message = "a spectrum of the speed grid is not certified";
-      return q;
-    }
-    q.value = r.critical_speed ? *r.critical_speed
-                               : std::numeric_limits<double>::infinity();
-    q.values = {q.value};
-    q.ok = true;
-    return q;
-  }
-  if (spec.kind == QuantityKind::kStaticSuspensionDeflection) {
-    q.value = StaticDeflection(spec, p);
-    q.values = {q.value};
-    q.ok = std::isfinite(q.value);
-    if (!q.ok) q.message = "static solution not finite";
-    return q;
-  }
+  if (!SpeedDependent(info.evaluation))
+    return EvaluateOnce(spec, p, spectra, std::move(q));
+  const QuantityFunction evaluate = EvaluationFunction(spec.kind);
   q.speeds = QuantitySpeeds(spec, study_speeds);
   for (double v : q.speeds) {
-    double value = kNaN;
-    std::string why;
-    bool ok = false;
     Parameters<double> at = p;
     at.v = v;
-    if (UsesSpectrum(spec)) {
-      ok = SpectrumValue(
-          spec, SpectrumAt(p, v, spec.band_hz[1], spectra), &value, &why);
-    } else if (spec.kind == QuantityKind::kCarbodyAccelerationRms) {
-      std::array<double, 3> var{};
-      ok = CarbodyAccelerationVariances(spec, at, &var, &why);
-      if (ok) {
-        const int pick = static_cast<int>(spec.position);
-        value = pick < 3 ? std::sqrt(var[pick])
-                         : std::sqrt(*std::max_element(var.begin(), var.end()));
-      }
-    } else {
-      std::array<double, 4> var{};
-      ok = WheelForceVariances(spec, at, &var, &why);
-      if (ok && spec.kind == QuantityKind::kWheelForceRms) {
-        value = std::sqrt((var[0] + var[1] + var[2] + var[3]) / 4.0);
-      } else if (ok) {
-        value = std::sqrt(*std::max_element(var.begin(), var.end()));
-      }
-    }
+    double value = kNaN;
+    std::string why;
+    const bool ok = evaluate({spec, at, spectra}, &value, &why);
     q.values.push_back(value);
     if (!ok) {
       q.message = why + " at " + AtSpeed(v);
@@ -201,7 +226,7 @@ QuantityValue EvaluateQuantity(const QuantitySpec& spec,
     }
   }
   q.ok = true;
-  Aggregate(spec, &q);
+  Aggregate(info.aggregate, &q);
   return q;
 }
 

@@ -2,6 +2,7 @@
 #include "railid/design/study.h"
 
 #include "railid/core/check.h"
+#include "railid/design/quantity_table.h"
 
 namespace railid {
 
@@ -23,23 +24,9 @@ std::vector<double> StartingPoint(const Study& study) {
 }
 
 std::string QuantityName(const QuantitySpec& spec) {
-  switch (spec.kind) {
-    case QuantityKind::kMinDampingRatio:
-      return "min_damping_ratio";
-    case QuantityKind::kCriticalSpeed:
-      return "critical_speed";
-    case QuantityKind::kWheelForceRms:
-      return "wheel_force_rms";
-    case QuantityKind::kWheelForceMaxRms:
-      return "wheel_force_max_rms";
-    case QuantityKind::kCarbodyAccelerationRms:
-      return "carbody_acceleration_rms";
-    case QuantityKind::kModalFrequency:
-      return spec.mode_name + "_hz";
-    case QuantityKind::kStaticSuspensionDeflection:
-      return "static_suspension_deflection";
-  }
-  return "";
+  // Modal frequencies are named after their mode, whichever it is.
+  if (spec.kind == QuantityKind::kModalFrequency) return spec.mode_name + "_hz";
+  return QuantityInfoOf(spec).name;
 }
 
 }  // namespace railid

@@ -20,7 +20,9 @@
 
 namespace railid {
 
-/// What a design quantity measures (docs/design.md gives the formulas).
+/// What a design quantity measures (docs/design.md gives the formulas). Each
+/// kind has its row(s) in QuantityTable() (quantity_table.h) and its
+/// evaluation function (quantity_functions.h).
 enum class QuantityKind {
   kMinDampingRatio,   ///< least damping ratio over the band and speeds [-]
   kCriticalSpeed,     ///< first speed where max Re w reaches 0 [m/s]
@@ -134,8 +136,8 @@ Parameters<double> ApplyVariables(const Study& study,
 /// The variables' starting values.
 std::vector<double> StartingPoint(const Study& study);
 
-/// The kind's canonical name for messages and output ("wheel_force_rms");
-/// modal frequencies give the spec's own name.
+/// The kind's name in QuantityTable() for messages and output
+/// ("wheel_force_rms"); modal frequencies give "<mode_name>_hz".
 std::string QuantityName(const QuantitySpec& spec);
 
 }  // namespace railid

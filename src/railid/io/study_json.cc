@@ -10,8 +10,10 @@
 #include <set>
 #include <sstream>
 
+#include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/design/algorithms.h"
+#include "railid/design/quantity_table.h"
 #include "railid/design/study.h"
 #include "railid/io/json_input.h"
 #include "railid/io/params_json.h"
@@ -20,12 +22,6 @@ namespace railid {
 namespace {
 
 using nlohmann::json;
-
-const char* const kModeNames[] = {"carbody_bounce",
-                                  "carbody_pitch",
-                                  "bogie_bounce",
-                                  "bogie_pitch",
-                                  "wheelset_bounce"};
 
 std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
@@ -36,13 +32,8 @@ std::string Format(double x) {
 }
 
 std::vector<std::string> QuantityNames() {
-  std::vector<std::string> names = {"min_damping_ratio",
-                                    "critical_speed",
-                                    "wheel_force_rms",
-                                    "wheel_force_max_rms",
-                                    "carbody_acceleration_rms",
-                                    "static_suspension_deflection"};
-  for (const char* m : kModeNames) names.push_back(std::string(m) + "_hz");
+  std::vector<std::string> names;
+  for (const QuantityInfo& info : QuantityTable()) names.push_back(info.name);
   return names;
 }
 
@@ -98,43 +89,6 @@ int ReadInteger(const json& j,
   return static_cast<int>(j.get<double>());
 }
 
-// The keys a quantity of `kind` may carry besides the caller's own.
-std::vector<KeySpec> QuantityKeys(QuantityKind kind) {
-  std::vector<KeySpec> keys;
-  const auto opt = [&keys](const char* name) {
-    keys.emplace_back(name, false);
-  };
-  switch (kind) {
-    case QuantityKind::kMinDampingRatio:
-    case QuantityKind::kModalFrequency:
-      opt("band_hz");
-      opt("speed");
-      break;
-    case QuantityKind::kCriticalSpeed:
-      keys.emplace_back("speed_range", true, "[v_min, v_max] in m/s");
-      opt("steps");
-      opt("band_hz");
-      break;
-    case QuantityKind::kWheelForceRms:
-    case QuantityKind::kWheelForceMaxRms:
-    case QuantityKind::kCarbodyAccelerationRms:
-      opt("band_hz");
-      opt("speed");
-      keys.emplace_back(
-          "irregularity", true, "{\"spectrum\": \"german_low\", ...}");
-      opt("points");
-      if (kind == QuantityKind::kCarbodyAccelerationRms) {
-        opt("position");
-        opt("weighting");
-      }
-      break;
-    case QuantityKind::kStaticSuspensionDeflection:
-      opt("stage");
-      break;
-  }
-  return keys;
-}
-
 void ReadIrregularity(const json& j, const JsonPath& at, QuantitySpec* q) {
   ReadObjectKeys(j,
                  at,
@@ -160,91 +114,122 @@ void ReadIrregularity(const json& j, const JsonPath& at, QuantitySpec* q) {
       j, "scale", at, {"PSD scale factor", "", NumberSign::kPositive}, 1.0);
 }
 
+void ReadBand(const json& j, const JsonPath& at, QuantitySpec* q) {
+  q->band_hz = ReadRange(j, at, {"frequency", "Hz", NumberSign::kNonNegative});
+  if (q->band_hz[1] > 1e5)
+    at.Fail("upper " + Format(q->band_hz[1]) +
+            " Hz is out of range: expected at most 1e5 Hz");
+}
+
+void ReadSpeed(const json& j, const JsonPath& at, QuantitySpec* q) {
+  q->speed = ReadNumber(j, at, {"speed", "m/s", NumberSign::kPositive});
+}
+
+void ReadSpeedRange(const json& j, const JsonPath& at, QuantitySpec* q) {
+  const auto r = ReadRange(j, at, {"speed", "m/s", NumberSign::kNonNegative});
+  q->v_min = r[0];
+  q->v_max = r[1];
+}
+
+void ReadSteps(const json& j, const JsonPath& at, QuantitySpec* q) {
+  q->steps = ReadInteger(j, at, 2, 10000, "number of speeds");
+}
+
+void ReadPoints(const json& j, const JsonPath& at, QuantitySpec* q) {
+  q->points = ReadInteger(j, at, 3, 1000001, "number of quadrature points");
+}
+
+void ReadPosition(const json& j, const JsonPath& at, QuantitySpec* q) {
+  const std::string p = ReadChoice(
+      j, at, {"centre", "bogie1", "bogie2", "max"}, "carbody position");
+  q->position = p == "centre"   ? CarbodyPosition::kCentre
+                : p == "bogie1" ? CarbodyPosition::kBogie1
+                : p == "bogie2" ? CarbodyPosition::kBogie2
+                                : CarbodyPosition::kMax;
+}
+
+void ReadWeighting(const json& j, const JsonPath& at, QuantitySpec* q) {
+  q->wb_weighting = ReadChoice(j, at, {"none", "Wb"}, "weighting") == "Wb";
+}
+
+void ReadStage(const json& j, const JsonPath& at, QuantitySpec* q) {
+  const std::string s =
+      ReadChoice(j, at, {"primary", "secondary", "total"}, "suspension stage");
+  q->stage = s == "primary"     ? SuspensionStage::kPrimary
+             : s == "secondary" ? SuspensionStage::kSecondary
+                                : SuspensionStage::kTotal;
+}
+
+// How each QuantityOption (design/quantity_table.h) is spelt and read; the
+// readers run in this order.
+struct OptionFormat {
+  QuantityOption option;
+  const char* key;
+  bool required;
+  const char* hint;  ///< shown when a required key is missing
+  void (*read)(const json& value, const JsonPath& at, QuantitySpec* q);
+};
+
+const OptionFormat kOptionFormats[] = {
+    {QuantityOption::kBand, "band_hz", false, "", &ReadBand},
+    {QuantityOption::kSpeed, "speed", false, "", &ReadSpeed},
+    {QuantityOption::kSpeedRange,
+     "speed_range",
+     true,
+     "[v_min, v_max] in m/s",
+     &ReadSpeedRange},
+    {QuantityOption::kSteps, "steps", false, "", &ReadSteps},
+    {QuantityOption::kIrregularity,
+     "irregularity",
+     true,
+     "{\"spectrum\": \"german_low\", ...}",
+     &ReadIrregularity},
+    {QuantityOption::kPoints, "points", false, "", &ReadPoints},
+    {QuantityOption::kPosition, "position", false, "", &ReadPosition},
+    {QuantityOption::kWeighting, "weighting", false, "", &ReadWeighting},
+    {QuantityOption::kStage, "stage", false, "", &ReadStage},
+};
+
+const OptionFormat& FormatOf(QuantityOption option) {
+  for (const OptionFormat& f : kOptionFormats) {
+    if (f.option == option) return f;
+  }
+  RAILID_CHECK(false, "no key for a quantity option");
+  return kOptionFormats[0];
+}
+
+// The quantity's row of the table, from j[name_key].
+const QuantityInfo& ReadQuantityName(const json& j,
+                                     const JsonPath& at,
+                                     const std::string& name_key) {
+  if (!j.is_object())
+    at.Fail(DescribeJsonValue(j) + " is not an object: expected a quantity");
+  if (!j.contains(name_key))
+    at.Fail("missing key " + Quoted(name_key) + " (the quantity)");
+  return *FindQuantity(
+      ReadChoice(j[name_key], at.Child(name_key), QuantityNames(), "quantity"));
+}
+
 // A quantity named by j[name_key] with its options in the same object
 // (`own` lists the caller's keys: "weight", "min", ...).
 QuantitySpec ReadQuantity(const json& j,
                           const JsonPath& at,
                           const std::string& name_key,
                           const std::vector<KeySpec>& own) {
-  if (!j.is_object())
-    at.Fail(DescribeJsonValue(j) + " is not an object: expected a quantity");
-  if (!j.contains(name_key))
-    at.Fail("missing key " + Quoted(name_key) + " (the quantity)");
+  const QuantityInfo& info = ReadQuantityName(j, at, name_key);
   QuantitySpec q;
-  const JsonPath name_at = at.Child(name_key);
-  q.name = ReadChoice(j[name_key], name_at, QuantityNames(), "quantity");
-  static const std::pair<const char*, QuantityKind> kFixed[] = {
-      {"min_damping_ratio", QuantityKind::kMinDampingRatio},
-      {"critical_speed", QuantityKind::kCriticalSpeed},
-      {"wheel_force_rms", QuantityKind::kWheelForceRms},
-      {"wheel_force_max_rms", QuantityKind::kWheelForceMaxRms},
-      {"carbody_acceleration_rms", QuantityKind::kCarbodyAccelerationRms},
-      {"static_suspension_deflection",
-       QuantityKind::kStaticSuspensionDeflection}};
-  q.kind = QuantityKind::kModalFrequency;
-  for (const auto& [name, kind] : kFixed) {
-    if (q.name == name) q.kind = kind;
-  }
-  if (q.kind == QuantityKind::kModalFrequency)
-    q.mode_name = q.name.substr(0, q.name.size() - 3);
+  q.name = info.name;
+  q.kind = info.kind;
+  q.mode_name = info.mode_name;
   std::vector<KeySpec> keys = own;
   keys.emplace_back(name_key, true);
-  for (const KeySpec& k : QuantityKeys(q.kind)) keys.push_back(k);
+  for (QuantityOption option : info.options) {
+    const OptionFormat& f = FormatOf(option);
+    keys.emplace_back(f.key, f.required, f.hint);
+  }
   ReadObjectKeys(j, at, "the " + q.name + " quantity", keys);
-  if (j.contains("band_hz")) {
-    q.band_hz = ReadRange(j["band_hz"],
-                          at.Child("band_hz"),
-                          {"frequency", "Hz", NumberSign::kNonNegative});
-    if (q.band_hz[1] > 1e5)
-      at.Child("band_hz").Fail("upper " + Format(q.band_hz[1]) +
-                               " Hz is out of range: expected at most 1e5 Hz");
-  }
-  if (j.contains("speed")) {
-    q.speed = ReadNumberMember(
-        j, "speed", at, {"speed", "m/s", NumberSign::kPositive});
-  }
-  if (j.contains("speed_range")) {
-    const auto r = ReadRange(j["speed_range"],
-                             at.Child("speed_range"),
-                             {"speed", "m/s", NumberSign::kNonNegative});
-    q.v_min = r[0];
-    q.v_max = r[1];
-  }
-  if (j.contains("steps"))
-    q.steps = ReadInteger(
-        j["steps"], at.Child("steps"), 2, 10000, "number of speeds");
-  if (j.contains("irregularity"))
-    ReadIrregularity(j["irregularity"], at.Child("irregularity"), &q);
-  if (j.contains("points"))
-    q.points = ReadInteger(j["points"],
-                           at.Child("points"),
-                           3,
-                           1000001,
-                           "number of quadrature points");
-  if (j.contains("position")) {
-    const std::string p = ReadChoice(j["position"],
-                                     at.Child("position"),
-                                     {"centre", "bogie1", "bogie2", "max"},
-                                     "carbody position");
-    q.position = p == "centre"   ? CarbodyPosition::kCentre
-                 : p == "bogie1" ? CarbodyPosition::kBogie1
-                 : p == "bogie2" ? CarbodyPosition::kBogie2
-                                 : CarbodyPosition::kMax;
-  }
-  if (j.contains("weighting")) {
-    q.wb_weighting = ReadChoice(j["weighting"],
-                                at.Child("weighting"),
-                                {"none", "Wb"},
-                                "weighting") == "Wb";
-  }
-  if (j.contains("stage")) {
-    const std::string s = ReadChoice(j["stage"],
-                                     at.Child("stage"),
-                                     {"primary", "secondary", "total"},
-                                     "suspension stage");
-    q.stage = s == "primary"     ? SuspensionStage::kPrimary
-              : s == "secondary" ? SuspensionStage::kSecondary
-                                 : SuspensionStage::kTotal;
+  for (const OptionFormat& f : kOptionFormats) {
+    if (j.contains(f.key)) f.read(j[f.key], at.Child(f.key), &q);
   }
   return q;
 }
@@ -338,6 +323,140 @@ void ReadObjective(const json& j, const JsonPath& at, Objective* o) {
   }
 }
 
+Parameters<double> ReadStudyParams(const json& j, const JsonPath& at) {
+  if (j.is_string()) {
+    return LoadParametersFile(ResolveReferencedFile(
+        j,
+        at,
+        "the parameter file",
+        "a railid parameter set (JSON, docs/parameters.md)"));
+  }
+  return ParametersFromJson(j, at.file, at.pointer);
+}
+
+std::vector<DesignVariable> ReadVariables(const json& j,
+                                          const JsonPath& at,
+                                          const Parameters<double>& p) {
+  if (!j.is_object() || j.empty())
+    at.Fail(DescribeJsonValue(j) + " is not a non-empty object of variables");
+  std::vector<DesignVariable> variables;
+  std::set<int> used;
+  for (const auto& [name, value] : j.items())
+    variables.push_back(ReadVariable(name, value, at.Child(name), p, &used));
+  return variables;
+}
+
+DesignConstraint ReadConstraint(const json& c, const JsonPath& at) {
+  DesignConstraint dc;
+  dc.quantity =
+      ReadQuantity(c, at, "quantity", {{"min", false}, {"max", false}});
+  const NumberSpec bound{"bound of " + dc.quantity.name, "", NumberSign::kAny};
+  if (c.contains("min")) dc.min = ReadNumberMember(c, "min", at, bound);
+  if (c.contains("max")) dc.max = ReadNumberMember(c, "max", at, bound);
+  if (!dc.min && !dc.max)
+    at.Fail("a constraint needs \"min\", \"max\" or both");
+  if (dc.min && dc.max && !(*dc.min <= *dc.max))
+    at.Fail("min " + Format(*dc.min) + " is above max " + Format(*dc.max));
+  return dc;
+}
+
+std::vector<DesignConstraint> ReadConstraints(const json& j,
+                                              const JsonPath& at) {
+  if (!j.is_array()) at.Fail(DescribeJsonValue(j) + " is not an array");
+  std::vector<DesignConstraint> constraints;
+  for (std::size_t i = 0; i < j.size(); ++i)
+    constraints.push_back(ReadConstraint(j[i], at.Child(i)));
+  return constraints;
+}
+
+std::vector<double> ReadSpeeds(const json& j, const JsonPath& at) {
+  if (!j.is_array() || j.empty())
+    at.Fail(DescribeJsonValue(j) +
+            " is not a non-empty array of speeds in m/s");
+  std::vector<double> speeds;
+  for (std::size_t i = 0; i < j.size(); ++i)
+    speeds.push_back(
+        ReadNumber(j[i], at.Child(i), {"speed", "m/s", NumberSign::kPositive}));
+  return speeds;
+}
+
+// The "algorithm" object; `constrained` says whether the study has
+// constraints, which some algorithms cannot handle.
+AlgorithmSpec ReadAlgorithm(const json& a,
+                            const JsonPath& a_at,
+                            bool constrained) {
+  ReadObjectKeys(a,
+                 a_at,
+                 "the algorithm",
+                 {{"name", true, "an NLopt name, e.g. GN_ISRES"},
+                  {"max_evaluations", false},
+                  {"seed", false},
+                  {"xtol_rel", false},
+                  {"population", false},
+                  {"refine", false},
+                  {"refine_evaluations", false}});
+  AlgorithmSpec spec;
+  const std::vector<std::string> names = {
+      "GN_ISRES", "GN_DIRECT_L", "GN_CRS2_LM", "LN_COBYLA", "LN_BOBYQA"};
+  spec.name =
+      ReadChoice(a["name"], a_at.Child("name"), names, "NLopt algorithm");
+  if (a.contains("max_evaluations"))
+    spec.max_evaluations = ReadInteger(a["max_evaluations"],
+                                       a_at.Child("max_evaluations"),
+                                       1,
+                                       10000000,
+                                       "evaluation budget");
+  if (a.contains("seed"))
+    spec.seed = static_cast<uint64_t>(
+        ReadInteger(a["seed"], a_at.Child("seed"), 0, 2147483647, "seed"));
+  spec.xtol_rel = ReadOptionalNumberMember(
+      a,
+      "xtol_rel",
+      a_at,
+      {"relative tolerance", "", NumberSign::kPositive},
+      spec.xtol_rel);
+  if (a.contains("population"))
+    spec.population = ReadInteger(
+        a["population"], a_at.Child("population"), 1, 100000, "population");
+  if (a.contains("refine")) {
+    spec.refine = ReadChoice(a["refine"],
+                             a_at.Child("refine"),
+                             {"LN_COBYLA", "LN_BOBYQA"},
+                             "local refinement algorithm");
+    spec.refine_evaluations = 200;
+  }
+  if (a.contains("refine_evaluations"))
+    spec.refine_evaluations = ReadInteger(a["refine_evaluations"],
+                                          a_at.Child("refine_evaluations"),
+                                          1,
+                                          10000000,
+                                          "refinement budget");
+  bool handles = false;
+  for (const std::string& n : {spec.name, spec.refine}) {
+    if (!n.empty() && KnownAlgorithm(n, &handles) && !handles && constrained)
+      a_at.Child(n == spec.name ? "name" : "refine")
+          .Fail(Quoted(n) + " cannot handle the study's constraints: use " +
+                "GN_ISRES or LN_COBYLA");
+  }
+  return spec;
+}
+
+// Every corner of the design box must be a valid parameter set (the
+// l-geometry, finiteness); the loader of parameter files judges.
+void CheckCorners(const Study& s, const std::string& file) {
+  const std::size_t n = s.variables.size();
+  if (n > 12) return;
+  for (std::size_t corner = 0; corner < (std::size_t{1} << n); ++corner) {
+    std::vector<double> x;
+    for (std::size_t i = 0; i < n; ++i)
+      x.push_back(s.variables[i].bounds[(corner >> i) & 1]);
+    ParametersFromJson(
+        json::parse(ParametersToJson(ApplyVariables(s, x)).dump()),
+        file + " (a corner of the variables' bounds)",
+        "/params");
+  }
+}
+
 }  // namespace
 
 Study StudyFromJson(const json& j, const std::string& file) {
@@ -363,130 +482,21 @@ Study StudyFromJson(const json& j, const std::string& file) {
   if (j.contains("description"))
     s.description =
         ReadString(j["description"], root.Child("description"), "a string");
-  if (j["params"].is_string()) {
-    s.params = LoadParametersFile(
-        ResolveReferencedFile(j["params"],
-                              root.Child("params"),
-                              "the parameter file",
-                              "a railid parameter set (JSON, "
-                              "docs/parameters.md)"));
-  } else {
-    s.params = ParametersFromJson(j["params"], file, "/params");
-  }
-  const JsonPath vars_at = root.Child("variables");
-  if (!j["variables"].is_object() || j["variables"].empty())
-    vars_at.Fail(DescribeJsonValue(j["variables"]) +
-                 " is not a non-empty object of variables");
-  std::set<int> used;
-  for (const auto& [name, value] : j["variables"].items())
-    s.variables.push_back(
-        ReadVariable(name, value, vars_at.Child(name), s.params, &used));
+  s.params = ReadStudyParams(j["params"], root.Child("params"));
+  s.variables =
+      ReadVariables(j["variables"], root.Child("variables"), s.params);
   ReadObjective(j["objective"], root.Child("objective"), &s.objective);
-  if (j.contains("constraints")) {
-    const JsonPath c_at = root.Child("constraints");
-    if (!j["constraints"].is_array())
-      c_at.Fail(DescribeJsonValue(j["constraints"]) + " is not an array");
-    for (std::size_t i = 0; i < j["constraints"].size(); ++i) {
-      const json& c = j["constraints"][i];
-      DesignConstraint dc;
-      dc.quantity = ReadQuantity(
-          c, c_at.Child(i), "quantity", {{"min", false}, {"max", false}});
-      const NumberSpec bound{
-          "bound of " + dc.quantity.name, "", NumberSign::kAny};
-      if (c.contains("min"))
-        dc.min = ReadNumberMember(c, "min", c_at.Child(i), bound);
-      if (c.contains("max"))
-        dc.max = ReadNumberMember(c, "max", c_at.Child(i), bound);
-      if (!dc.min && !dc.max)
-        c_at.Child(i).Fail("a constraint needs \"min\", \"max\" or both");
-      if (dc.min && dc.max && !(*dc.min <= *dc.max))
-        c_at.Child(i).Fail("min " + Format(*dc.min) + " is above max " +
-                           Format(*dc.max));
-      s.constraints.push_back(dc);
-    }
-  }
-  const JsonPath speeds_at = root.Child("speeds");
-  if (!j["speeds"].is_array() || j["speeds"].empty())
-    speeds_at.Fail(DescribeJsonValue(j["speeds"]) +
-                   " is not a non-empty array of speeds in m/s");
-  for (std::size_t i = 0; i < j["speeds"].size(); ++i)
-    s.speeds.push_back(ReadNumber(j["speeds"][i],
-                                  speeds_at.Child(i),
-                                  {"speed", "m/s", NumberSign::kPositive}));
+  if (j.contains("constraints"))
+    s.constraints =
+        ReadConstraints(j["constraints"], root.Child("constraints"));
+  s.speeds = ReadSpeeds(j["speeds"], root.Child("speeds"));
   if (j.contains("algorithm")) {
-    const json& a = j["algorithm"];
-    const JsonPath a_at = root.Child("algorithm");
-    ReadObjectKeys(a,
-                   a_at,
-                   "the algorithm",
-                   {{"name", true, "an NLopt name, e.g. GN_ISRES"},
-                    {"max_evaluations", false},
-                    {"seed", false},
-                    {"xtol_rel", false},
-                    {"population", false},
-                    {"refine", false},
-                    {"refine_evaluations", false}});
-    const std::vector<std::string> names = {
-        "GN_ISRES", "GN_DIRECT_L", "GN_CRS2_LM", "LN_COBYLA", "LN_BOBYQA"};
-    s.algorithm.name =
-        ReadChoice(a["name"], a_at.Child("name"), names, "NLopt algorithm");
-    if (a.contains("max_evaluations"))
-      s.algorithm.max_evaluations = ReadInteger(a["max_evaluations"],
-                                                a_at.Child("max_evaluations"),
-                                                1,
-                                                10000000,
-                                                "evaluation budget");
-    if (a.contains("seed"))
-      s.algorithm.seed = static_cast<uint64_t>(
-          ReadInteger(a["seed"], a_at.Child("seed"), 0, 2147483647, "seed"));
-    s.algorithm.xtol_rel = ReadOptionalNumberMember(
-        a,
-        "xtol_rel",
-        a_at,
-        {"relative tolerance", "", NumberSign::kPositive},
-        s.algorithm.xtol_rel);
-    if (a.contains("population"))
-      s.algorithm.population = ReadInteger(
-          a["population"], a_at.Child("population"), 1, 100000, "population");
-    if (a.contains("refine")) {
-      s.algorithm.refine = ReadChoice(a["refine"],
-                                      a_at.Child("refine"),
-                                      {"LN_COBYLA", "LN_BOBYQA"},
-                                      "local refinement algorithm");
-      s.algorithm.refine_evaluations = 200;
-    }
-    if (a.contains("refine_evaluations"))
-      s.algorithm.refine_evaluations =
-          ReadInteger(a["refine_evaluations"],
-                      a_at.Child("refine_evaluations"),
-                      1,
-                      10000000,
-                      "refinement budget");
-    bool constrained = false;
-    for (const std::string& n : {s.algorithm.name, s.algorithm.refine}) {
-      if (!n.empty() && KnownAlgorithm(n, &constrained) && !constrained &&
-          !s.constraints.empty())
-        a_at.Child(n == s.algorithm.name ? "name" : "refine")
-            .Fail(Quoted(n) + " cannot handle the study's constraints: use " +
-                  "GN_ISRES or LN_COBYLA");
-    }
+    s.algorithm = ReadAlgorithm(
+        j["algorithm"], root.Child("algorithm"), !s.constraints.empty());
   } else {
     s.algorithm.name = s.constraints.empty() ? "GN_DIRECT_L" : "GN_ISRES";
   }
-  // Every corner of the design box must be a valid parameter set (the
-  // l-geometry, finiteness); the loader of parameter files judges.
-  const std::size_t n = s.variables.size();
-  if (n <= 12) {
-    for (std::size_t corner = 0; corner < (std::size_t{1} << n); ++corner) {
-      std::vector<double> x;
-      for (std::size_t i = 0; i < n; ++i)
-        x.push_back(s.variables[i].bounds[(corner >> i) & 1]);
-      ParametersFromJson(
-          json::parse(ParametersToJson(ApplyVariables(s, x)).dump()),
-          file + " (a corner of the variables' bounds)",
-          "/params");
-    }
-  }
+  CheckCorners(s, file);
   return s;
 }
 
