@@ -9,10 +9,11 @@
 #include <string>
 #include <vector>
 
+#include "option_names.h"
 #include "output.h"
 #include "railid/core/error.h"
-#include "railid/io/design_json.h"
 #include "railid/design/sweep.h"
+#include "railid/io/design_json.h"
 #include "railid/io/study_json.h"
 #include "tune_command.h"
 
@@ -49,14 +50,19 @@ SweepAxis ParseAxis(const std::string& text) {
   return axis;
 }
 
+// The library names a bad option by its SweepOptions field.
+const FieldFlags kFieldFlags = {{"axes", "--grid"}, {"threads", "-j"}};
+
 void Run(const Options& o) {
   CheckOutputPath(o.out_path, {o.study_path});
-  if (o.threads < 1 || o.threads > 256)
-    throw InputError(
-        "", "-j", std::to_string(o.threads) + ": expected 1..256 threads");
   SweepOptions options;
-  for (const std::string& g : o.grid) options.axes.push_back(ParseAxis(g));
   options.threads = o.threads;
+  try {
+    options.Validate();  // before the study is read, as the flags are
+  } catch (const InputError& e) {
+    throw WithFlags(e, kFieldFlags);
+  }
+  for (const std::string& g : o.grid) options.axes.push_back(ParseAxis(g));
   const Study study = LoadStudyFile(o.study_path);
   const bool tty = ::isatty(2);
   if (!o.quiet && (tty || o.verbose)) {
@@ -68,31 +74,17 @@ void Run(const Options& o) {
       }
     };
   }
-  const SweepSummary s = Sweep(study, options);
+  SweepSummary s;
+  try {
+    s = Sweep(study, options);
+  } catch (const InputError& e) {
+    throw WithFlags(e, kFieldFlags);
+  }
   if (options.progress && tty) std::fprintf(stderr, "\n");
   const std::string text = SweepSummaryToJson(study, s).dump(1) + "\n";
   WriteResult(text, o.out_path);
-  if (!o.quiet) {
-    std::fprintf(stderr,
-                 "identify sweep: %s: %zu points (%d not usable) in %.2f s "
-                 "on %d threads\n",
-                 o.study_path.c_str(),
-                 s.points.size(),
-                 s.failed_points,
-                 s.time_s,
-                 o.threads);
-    if (s.best_index >= 0) {
-      const CandidateEvaluation& b = s.points[s.best_index];
-      std::fprintf(stderr, "  best grid point:");
-      for (std::size_t i = 0; i < study.variables.size(); ++i)
-        std::fprintf(
-            stderr, " %s = %.6g", study.variables[i].name.c_str(), b.x[i]);
-      std::fprintf(stderr,
-                   "; objective %.6g%s\n",
-                   b.objective,
-                   b.feasible ? "" : " (NOT feasible)");
-    }
-  }
+  if (!o.quiet)
+    std::fprintf(stderr, "identify sweep: %s", s.BriefReport(study).c_str());
   if (!o.plot_dir.empty()) {
     PlotStudyResult(o.plot_dir, "sweep", text);
     if (!o.quiet)

@@ -14,9 +14,9 @@
 #include "output.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
-#include "railid/io/design_json.h"
 #include "railid/design/tune.h"
 #include "railid/io/atomic_file.h"
+#include "railid/io/design_json.h"
 #include "railid/io/study_json.h"
 
 namespace railid::cli {
@@ -29,24 +29,6 @@ struct Options {
   bool verbose = false;
   bool quiet = false;
 };
-
-void PrintEvaluation(const char* label,
-                     const Study& study,
-                     const CandidateEvaluation& e) {
-  std::fprintf(stderr,
-               "  %s: objective %.6g%s%s\n",
-               label,
-               e.objective,
-               e.feasible ? ", feasible" : ", NOT feasible",
-               e.ok ? "" : (" (" + e.message + ")").c_str());
-  for (std::size_t c = 0; c < study.constraints.size(); ++c) {
-    std::fprintf(stderr,
-                 "    %-28s %.6g (violation %.3g)\n",
-                 e.constraints[c].name.c_str(),
-                 e.constraints[c].value,
-                 e.violation[c]);
-  }
-}
 
 void Run(const Options& o) {
   CheckOutputPath(o.out_path, {o.study_path});
@@ -76,26 +58,8 @@ void Run(const Options& o) {
   if (options.progress && tty) std::fprintf(stderr, "\n");
   const std::string text = TuneSummaryToJson(study, s).dump(1) + "\n";
   WriteResult(text, o.out_path);
-  if (!o.quiet) {
-    std::fprintf(stderr,
-                 "identify tune: %s: %d evaluations (%d not usable) in %.2f "
-                 "s; %s\n",
-                 o.study_path.c_str(),
-                 s.evaluations,
-                 s.failed_evaluations,
-                 s.time_s,
-                 s.termination.c_str());
-    for (std::size_t i = 0; i < study.variables.size(); ++i) {
-      std::fprintf(stderr,
-                   "  %-16s %.6g -> %.6g %s\n",
-                   study.variables[i].name.c_str(),
-                   s.start[i],
-                   s.optimum[i],
-                   study.variables[i].unit.c_str());
-    }
-    PrintEvaluation("before", study, s.before);
-    PrintEvaluation("after ", study, s.after);
-  }
+  if (!o.quiet)
+    std::fprintf(stderr, "identify tune: %s", s.BriefReport(study).c_str());
   if (!o.plot_dir.empty()) {
     PlotStudyResult(o.plot_dir, "tune", text);
     if (!o.quiet)
@@ -103,7 +67,7 @@ void Run(const Options& o) {
   }
   if (s.stopped_by_error) {
     throw InternalError("the search stopped on an evaluation error: " +
-                        s.termination + " (the result so far was written)");
+                        s.Termination() + " (the result so far was written)");
   }
 }
 

@@ -27,7 +27,7 @@ TEST(Tune, TwoVariablesAtLeastAsGoodAsA50x50GridAndWithinOneCell) {
   ASSERT_TRUE(best.ok) << best.message;
   const TuneSummary s = Tune(study);
   ASSERT_TRUE(s.after.ok) << s.after.message;
-  EXPECT_FALSE(s.stopped_by_error) << s.termination;
+  EXPECT_FALSE(s.stopped_by_error) << s.Termination();
   // Round-off of the spectrum (Newton to ~1e-13 relative) only.
   constexpr double kObjectiveRoundoff = 1e-9;
   EXPECT_GE(s.after.objective, best.objective - kObjectiveRoundoff)
@@ -59,7 +59,7 @@ TEST(Tune, ConstrainedOptimumSatisfiesEveryConstraint) {
   study.algorithm.refine = "LN_COBYLA";
   study.algorithm.refine_evaluations = 100;
   const TuneSummary s = Tune(study);
-  ASSERT_TRUE(s.after.feasible) << s.termination;
+  ASSERT_TRUE(s.after.feasible) << s.Termination();
   const double f = s.after.constraints[0].value;
   EXPECT_GE(f, 1.45);
   EXPECT_LE(f, 1.8);
@@ -100,8 +100,8 @@ TEST(Tune, AnEvaluationErrorStopsTheSearchCleanlyWithItsReason) {
   TuneSummary summary;
   ASSERT_NO_THROW(summary = Tune(study));
   EXPECT_TRUE(summary.stopped_by_error);
-  EXPECT_NE(summary.termination.find("FORCED_STOP"), std::string::npos)
-      << summary.termination;
+  EXPECT_NE(summary.Termination().find("FORCED_STOP"), std::string::npos)
+      << summary.Termination();
   EXPECT_EQ(summary.evaluations, 0);  // the failed one is not a result
   EXPECT_FALSE(summary.after.ok);
   EXPECT_FALSE(summary.after.message.empty());

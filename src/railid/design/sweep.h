@@ -23,11 +23,18 @@ struct SweepAxis {
 };
 
 struct SweepOptions {
-  std::vector<SweepAxis> axes;  ///< one or two
-  int threads = 1;              ///< worker threads (>= 1)
+  /// One or two axes, each a variable of the study with 2..10000 points;
+  /// checked against the study by Sweep() (where() "axes").
+  std::vector<SweepAxis> axes;
+  /// Worker threads, 1..256.
+  int threads = 1;
   /// Called as points complete with (done, total); from the worker threads,
   /// serialised by a mutex; may be empty.
   std::function<void(int, int)> progress;
+
+  /// Throws InputError whose where() names the bad field ("threads") for
+  /// what can be judged without the study.
+  void Validate() const;
 };
 
 struct SweepSummary {
@@ -38,17 +45,23 @@ struct SweepSummary {
   std::vector<CandidateEvaluation> points;
   int failed_points = 0;  ///< points with a quantity not ok
   int best_index = -1;    ///< the best point (BetterCandidate), -1: none
+  int threads = 1;        ///< the worker threads used
   double time_s = 0.0;
+
+  /// What `identify sweep` prints: "<study file>: N points (M not usable)
+  /// in T s on J threads" and the best grid point with its objective.
+  std::string BriefReport(const Study& study) const;
 };
 
 /// The grid of one axis: linear or logarithmic between the bounds, as the
 /// variable's scale.
 std::vector<double> AxisValues(const DesignVariable& v, int points);
 
-/// Throws InputError("--grid") for an unknown variable, a repeated axis,
-/// fewer than 2 or more than 10000 points, or more than two axes. An
-/// exception in an evaluation (an internal error) is rethrown after the
-/// workers have stopped.
+/// Throws InputError for bad options (SweepOptions::Validate), and with
+/// where() "axes" for an unknown variable, a repeated axis, fewer than 2 or
+/// more than 10000 points, or more than two axes. An exception in an
+/// evaluation (an internal error) is rethrown after the workers have
+/// stopped.
 SweepSummary Sweep(const Study& study, const SweepOptions& options);
 
 }  // namespace railid

@@ -10,6 +10,7 @@
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/design/nlopt_algorithm.h"
+#include "railid/design/report.h"
 
 namespace railid {
 namespace {
@@ -28,23 +29,32 @@ const TuneAlgorithm& Algorithm(const std::string& name) {
   return *a;
 }
 
-std::string ResultName(nlopt::result r) {
+// NLopt's result as a stage ending.
+TuneStage StageOf(const std::string& algorithm, nlopt::result r) {
+  TuneStage stage{algorithm, TuneTermination::kOtherResult, r, ""};
   switch (r) {
     case nlopt::SUCCESS:
-      return "SUCCESS";
+      stage.termination = TuneTermination::kSuccess;
+      break;
     case nlopt::STOPVAL_REACHED:
-      return "STOPVAL_REACHED";
+      stage.termination = TuneTermination::kStopvalReached;
+      break;
     case nlopt::FTOL_REACHED:
-      return "FTOL_REACHED";
+      stage.termination = TuneTermination::kFtolReached;
+      break;
     case nlopt::XTOL_REACHED:
-      return "XTOL_REACHED";
+      stage.termination = TuneTermination::kXtolReached;
+      break;
     case nlopt::MAXEVAL_REACHED:
-      return "MAXEVAL_REACHED";
+      stage.termination = TuneTermination::kMaxevalReached;
+      break;
     case nlopt::MAXTIME_REACHED:
-      return "MAXTIME_REACHED";
+      stage.termination = TuneTermination::kMaxtimeReached;
+      break;
     default:
-      return "NLOPT_RESULT_" + std::to_string(static_cast<int>(r));
+      break;
   }
+  return stage;
 }
 
 // The objective adaptor: NLopt's C-style callbacks (no lambdas in the
@@ -137,12 +147,12 @@ class TuneProblem {
   std::string error_;
 };
 
-// One NLopt stage from u; returns the termination text.
-std::string RunStage(const Study& study,
-                     const std::string& name,
-                     int evaluations,
-                     TuneProblem* problem,
-                     std::vector<double>* u) {
+// One NLopt stage from u.
+TuneStage RunStage(const Study& study,
+                   const std::string& name,
+                   int evaluations,
+                   TuneProblem* problem,
+                   std::vector<double>* u) {
   const TuneAlgorithm& info = Algorithm(name);
   const unsigned n = static_cast<unsigned>(u->size());
   nlopt::opt opt(info.algorithm, n);
@@ -162,17 +172,17 @@ std::string RunStage(const Study& study,
     opt.set_initial_step(0.05);  // 5 % of each variable's range
   double f = 0.0;
   try {
-    return name + ": " + ResultName(opt.optimize(*u, f));
+    return StageOf(name, opt.optimize(*u, f));
   } catch (const nlopt::forced_stop&) {
-    return name + ": FORCED_STOP: " + problem->error();
+    return {name, TuneTermination::kForcedStop, 0, problem->error()};
   } catch (const nlopt::roundoff_limited&) {
-    return name + ": ROUNDOFF_LIMITED";
+    return {name, TuneTermination::kRoundoffLimited, 0, ""};
   } catch (const std::exception& e) {
     // NLopt reports its own failures (invalid arguments, out of memory)
     // as exceptions; evaluation errors never get there.
     if (!problem->error().empty())
-      return name + ": FORCED_STOP: " + problem->error();
-    return name + ": FAILURE: " + e.what();
+      return {name, TuneTermination::kForcedStop, 0, problem->error()};
+    return {name, TuneTermination::kFailure, 0, e.what()};
   }
 }
 
@@ -204,6 +214,71 @@ CandidateEvaluation GuardedEvaluation(const Study& study,
 
 }  // namespace
 
+std::string ToString(TuneTermination termination) {
+  switch (termination) {
+    case TuneTermination::kSuccess:
+      return "SUCCESS";
+    case TuneTermination::kStopvalReached:
+      return "STOPVAL_REACHED";
+    case TuneTermination::kFtolReached:
+      return "FTOL_REACHED";
+    case TuneTermination::kXtolReached:
+      return "XTOL_REACHED";
+    case TuneTermination::kMaxevalReached:
+      return "MAXEVAL_REACHED";
+    case TuneTermination::kMaxtimeReached:
+      return "MAXTIME_REACHED";
+    case TuneTermination::kOtherResult:
+      return "NLOPT_RESULT";
+    case TuneTermination::kRoundoffLimited:
+      return "ROUNDOFF_LIMITED";
+    case TuneTermination::kForcedStop:
+      return "FORCED_STOP";
+    case TuneTermination::kFailure:
+      return "FAILURE";
+  }
+  return "";
+}
+
+std::string ToString(const TuneStage& stage) {
+  std::string out = stage.algorithm + ": " + ToString(stage.termination);
+  if (stage.termination == TuneTermination::kOtherResult)
+    out += "_" + std::to_string(stage.nlopt_result);
+  if (stage.termination == TuneTermination::kForcedStop ||
+      stage.termination == TuneTermination::kFailure)
+    out += ": " + stage.message;
+  return out;
+}
+
+std::string TuneSummary::Termination() const {
+  std::string out;
+  for (const TuneStage& stage : stages)
+    out += (out.empty() ? "" : "; ") + ToString(stage);
+  return out;
+}
+
+std::string TuneSummary::BriefReport(const Study& study) const {
+  std::string out;
+  AppendFormat(&out,
+               "%s: %d evaluations (%d not usable) in %.2f s; %s\n",
+               study.file.c_str(),
+               evaluations,
+               failed_evaluations,
+               time_s,
+               Termination().c_str());
+  for (std::size_t i = 0; i < study.variables.size(); ++i) {
+    AppendFormat(&out,
+                 "  %-16s %.6g -> %.6g %s\n",
+                 study.variables[i].name.c_str(),
+                 start[i],
+                 optimum[i],
+                 study.variables[i].unit.c_str());
+  }
+  out += CandidateReport("before", study, before);
+  out += CandidateReport("after ", study, after);
+  return out;
+}
+
 double FromUnit(const DesignVariable& v, double u) {
   const double lo = v.bounds[0], hi = v.bounds[1];
   if (u <= 0.0) return lo;
@@ -219,6 +294,7 @@ double ToUnit(const DesignVariable& v, double x) {
 }
 
 TuneSummary Tune(const Study& study, const TuneOptions& options) {
+  options.Validate();
   const auto t0 = std::chrono::steady_clock::now();
   TuneSummary s;
   s.start = StartingPoint(study);
@@ -229,13 +305,13 @@ TuneSummary Tune(const Study& study, const TuneOptions& options) {
   for (std::size_t i = 0; i < s.start.size(); ++i)
     u.push_back(ToUnit(study.variables[i], s.start[i]));
   nlopt::srand(a.seed);
-  s.termination = RunStage(study, a.name, a.max_evaluations, &problem, &u);
+  s.stages.push_back(RunStage(study, a.name, a.max_evaluations, &problem, &u));
   if (!a.refine.empty() && problem.error().empty() && problem.best()) {
     std::vector<double> ub;
     for (std::size_t i = 0; i < u.size(); ++i)
       ub.push_back(ToUnit(study.variables[i], problem.best()->x[i]));
-    s.termination +=
-        "; " + RunStage(study, a.refine, a.refine_evaluations, &problem, &ub);
+    s.stages.push_back(
+        RunStage(study, a.refine, a.refine_evaluations, &problem, &ub));
   }
   s.stopped_by_error = !problem.error().empty();
   s.before = GuardedEvaluation(study, s.start);

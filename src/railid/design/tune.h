@@ -19,9 +19,45 @@ namespace railid {
 
 struct TuneOptions {
   /// Called after every evaluation with (done, budget, best objective so
-  /// far or NaN, best feasible); may be empty.
+  /// far or NaN, best feasible); may be empty. The search itself is set by
+  /// the study (Study::algorithm), which the loader validated.
   std::function<void(int, int, double, bool)> progress;
+
+  /// Nothing here can be wrong today (every field may be empty); kept so
+  /// that the options are checked in one place, as SweepOptions::Validate.
+  void Validate() const {}
 };
+
+/// How one NLopt stage ended: NLopt's positive results (nlopt.h) and the
+/// ways a stage stops early.
+enum class TuneTermination {
+  kSuccess,
+  kStopvalReached,
+  kFtolReached,
+  kXtolReached,
+  kMaxevalReached,
+  kMaxtimeReached,
+  kOtherResult,      ///< another NLopt result (TuneStage::nlopt_result)
+  kRoundoffLimited,  ///< nlopt::roundoff_limited
+  kForcedStop,       ///< an evaluation threw (TuneStage::message says why)
+  kFailure,          ///< NLopt failed (bad arguments, memory; message)
+};
+
+/// NLopt's spelling: "MAXEVAL_REACHED", "FORCED_STOP", ...; kOtherResult is
+/// "NLOPT_RESULT" (ToString(TuneStage) adds the code).
+std::string ToString(TuneTermination termination);
+
+/// One run of an algorithm: the global search or the local refinement.
+struct TuneStage {
+  std::string algorithm;  ///< as NLopt spells it ("GN_ISRES")
+  TuneTermination termination = TuneTermination::kFailure;
+  int nlopt_result = 0;  ///< kOtherResult: NLopt's result code
+  std::string message;   ///< kForcedStop, kFailure: the reason
+};
+
+/// "GN_ISRES: MAXEVAL_REACHED", "LN_COBYLA: FORCED_STOP: <reason>",
+/// "GN_ISRES: NLOPT_RESULT_7".
+std::string ToString(const TuneStage& stage);
 
 /// One evaluation of the search.
 struct TuneHistoryEntry {
@@ -42,12 +78,19 @@ struct TuneSummary {
   std::vector<TuneHistoryEntry> history;
   int evaluations = 0;
   int failed_evaluations = 0;  ///< candidates with a quantity not ok
-  /// NLopt's result ("MAXEVAL_REACHED", "XTOL_REACHED", ...) or
-  /// "FORCED_STOP: <reason>" when an evaluation threw; per stage when a
-  /// refinement ran ("GN_ISRES: ...; LN_COBYLA: ...").
-  std::string termination;
-  bool stopped_by_error = false;  ///< an evaluation threw (see termination)
+  /// The global stage, then the refinement when one ran.
+  std::vector<TuneStage> stages;
+  bool stopped_by_error = false;  ///< an evaluation threw (see stages)
   double time_s = 0.0;
+
+  /// The stages' ToString joined by "; " ("GN_ISRES: XTOL_REACHED;
+  /// LN_COBYLA: MAXEVAL_REACHED"), as railid-tune/1 writes it.
+  std::string Termination() const;
+
+  /// What `identify tune` prints: "<study file>: N evaluations (M not
+  /// usable) in T s; <termination>", each variable start -> optimum, and
+  /// the objective and constraints before and after.
+  std::string BriefReport(const Study& study) const;
 };
 
 /// Runs the search. Throws InputError only for studies the loader would

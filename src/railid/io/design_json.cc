@@ -97,7 +97,7 @@ ordered_json TuneSummaryToJson(const Study& study, const TuneSummary& s) {
                     {"seed", study.algorithm.seed},
                     {"refine", study.algorithm.refine},
                     {"refine_evaluations", study.algorithm.refine_evaluations}};
-  j["termination"] = s.termination;
+  j["termination"] = s.Termination();
   j["stopped_by_error"] = s.stopped_by_error;
   j["evaluations"] = s.evaluations;
   j["failed_evaluations"] = s.failed_evaluations;
