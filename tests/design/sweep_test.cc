@@ -7,8 +7,8 @@
 
 #include "design/study_fixtures.h"
 #include "railid/core/error.h"
-#include "railid/io/design_json.h"
 #include "railid/design/tune.h"
+#include "railid/io/design_json.h"
 
 namespace railid {
 namespace {
@@ -44,6 +44,48 @@ TEST(Sweep, RejectsBadAxes) {
   EXPECT_THROW(Sweep(study, o), InputError);
   o.axes = {{"secondary_k", 3}, {"secondary_k", 3}};
   EXPECT_THROW(Sweep(study, o), InputError);
+}
+
+TEST(Sweep, NamesTheOptionsFieldNotTheFlag) {
+  // identify sweep maps "threads" and "axes" to its flags (option_names.h).
+  SweepOptions o;
+  o.threads = 0;
+  try {
+    o.Validate();
+    ADD_FAILURE() << "threads = 0 accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "threads");
+    EXPECT_EQ(e.detail(), "0: expected 1..256 threads");
+  }
+  o.threads = 1;
+  o.axes = {{"secondary_k", 1}};
+  try {
+    Sweep(testing::SecondaryDampingStudy(), o);
+    ADD_FAILURE() << "one point accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.where(), "axes");
+    EXPECT_EQ(e.detail(), "secondary_k=1: expected 2..10000 points");
+  }
+}
+
+TEST(Sweep, BriefReportNamesTheBestPoint) {
+  const Study study = testing::SecondaryDampingStudy();
+  SweepSummary s;
+  s.points.resize(3);
+  s.points[2].x = {40000, 2e6};
+  s.points[2].objective = 0.125;
+  s.failed_points = 1;
+  s.best_index = 2;
+  s.threads = 2;
+  s.time_s = 1.234;
+  EXPECT_EQ(s.BriefReport(study),
+            study.file +
+                ": 3 points (1 not usable) in 1.23 s on 2 threads\n"
+                "  best grid point: " +
+                study.variables[0].name + " = 40000 " +
+                study.variables[1].name +
+                " = 2e+06; objective 0.125 (NOT "
+                "feasible)\n");
 }
 
 }  // namespace

@@ -107,5 +107,20 @@ TEST(Tune, AnEvaluationErrorStopsTheSearchCleanlyWithItsReason) {
   EXPECT_FALSE(summary.after.message.empty());
 }
 
+TEST(Tune, TerminationTextFromTheStages) {
+  // railid-tune/1 "termination" and the stderr summary spell the stages so.
+  TuneSummary s;
+  s.stages = {{"GN_ISRES", TuneTermination::kMaxevalReached, 0, ""},
+              {"LN_COBYLA", TuneTermination::kForcedStop, 0, "bad k1"}};
+  EXPECT_EQ(s.Termination(),
+            "GN_ISRES: MAXEVAL_REACHED; LN_COBYLA: FORCED_STOP: bad k1");
+  EXPECT_EQ(
+      ToString(TuneStage{"GN_ISRES", TuneTermination::kOtherResult, 7, ""}),
+      "GN_ISRES: NLOPT_RESULT_7");
+  EXPECT_EQ(ToString(TuneStage{"LN_BOBYQA", TuneTermination::kFailure, 0, "x"}),
+            "LN_BOBYQA: FAILURE: x");
+  EXPECT_EQ(ToString(TuneTermination::kRoundoffLimited), "ROUNDOFF_LIMITED");
+}
+
 }  // namespace
 }  // namespace railid
