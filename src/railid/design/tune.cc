@@ -212,6 +212,40 @@ CandidateEvaluation GuardedEvaluation(const Study& study,
   }
 }
 
+// The global stage from the start and, when the study asks for one and the
+// search did not stop on an error, the refinement from its best point.
+void RunStages(const Study& study, TuneProblem* problem, TuneSummary* s) {
+  const AlgorithmSpec& a = study.algorithm;
+  std::vector<double> u;
+  for (std::size_t i = 0; i < s->start.size(); ++i)
+    u.push_back(ToUnit(study.variables[i], s->start[i]));
+  nlopt::srand(a.seed);
+  s->stages.push_back(RunStage(study, a.name, a.max_evaluations, problem, &u));
+  if (!a.refine.empty() && problem->error().empty() && problem->best()) {
+    std::vector<double> ub;
+    for (std::size_t i = 0; i < u.size(); ++i)
+      ub.push_back(ToUnit(study.variables[i], problem->best()->x[i]));
+    s->stages.push_back(
+        RunStage(study, a.refine, a.refine_evaluations, problem, &ub));
+  }
+  s->stopped_by_error = !problem->error().empty();
+}
+
+// The optimum, its parameters and the start and optimum with their spectra.
+void EvaluateEnds(const Study& study,
+                  const TuneProblem& problem,
+                  TuneSummary* s) {
+  s->before = GuardedEvaluation(study, s->start);
+  if (problem.best()) {
+    s->optimum = problem.best()->x;
+    s->after = GuardedEvaluation(study, s->optimum);
+  } else {
+    s->optimum = s->start;
+    s->after = s->before;
+  }
+  s->params = ApplyVariables(study, s->optimum);
+}
+
 }  // namespace
 
 std::string ToString(TuneTermination termination) {
@@ -301,28 +335,8 @@ TuneSummary Tune(const Study& study, const TuneOptions& options) {
   const AlgorithmSpec& a = study.algorithm;
   TuneProblem problem(
       study, options, a.max_evaluations + a.refine_evaluations, &s);
-  std::vector<double> u;
-  for (std::size_t i = 0; i < s.start.size(); ++i)
-    u.push_back(ToUnit(study.variables[i], s.start[i]));
-  nlopt::srand(a.seed);
-  s.stages.push_back(RunStage(study, a.name, a.max_evaluations, &problem, &u));
-  if (!a.refine.empty() && problem.error().empty() && problem.best()) {
-    std::vector<double> ub;
-    for (std::size_t i = 0; i < u.size(); ++i)
-      ub.push_back(ToUnit(study.variables[i], problem.best()->x[i]));
-    s.stages.push_back(
-        RunStage(study, a.refine, a.refine_evaluations, &problem, &ub));
-  }
-  s.stopped_by_error = !problem.error().empty();
-  s.before = GuardedEvaluation(study, s.start);
-  if (problem.best()) {
-    s.optimum = problem.best()->x;
-    s.after = GuardedEvaluation(study, s.optimum);
-  } else {
-    s.optimum = s.start;
-    s.after = s.before;
-  }
-  s.params = ApplyVariables(study, s.optimum);
+  RunStages(study, &problem, &s);
+  EvaluateEnds(study, problem, &s);
   s.time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0)
           .count();
