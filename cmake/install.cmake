@@ -18,12 +18,14 @@ install(TARGETS identify RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # The public headers. Not: design/nlopt_algorithm.h, the NLopt side of
 # design/ (it includes nlopt.hpp, which consumers do not get), and
 # identification/record_residual_jet.h, the Jet kernel's definition for the
-# files that instantiate it.
+# files that instantiate it, and identification/fit_stages.h, the stages of
+# Fit() on a ceres::Problem.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/src/railid
   DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   FILES_MATCHING PATTERN "*.h"
   PATTERN "nlopt_algorithm.h" EXCLUDE
-  PATTERN "record_residual_jet.h" EXCLUDE)
+  PATTERN "record_residual_jet.h" EXCLUDE
+  PATTERN "fit_stages.h" EXCLUDE)
 install(EXPORT railidTargets NAMESPACE railid::
   DESTINATION ${RAILID_INSTALL_CMAKEDIR})
 

@@ -71,9 +71,8 @@ railid_add_layer(io io)
 target_compile_definitions(railid_io PUBLIC JSON_DIAGNOSTICS=1)
 target_link_libraries(railid_io PUBLIC railid_inference nlohmann_json::nlohmann_json)
 
-# workflows/batch.cc names Ceres's termination types.
 railid_add_layer(workflows distributed workflows)
-target_link_libraries(railid_workflows PUBLIC railid_io PRIVATE Ceres::ceres)
+target_link_libraries(railid_workflows PUBLIC railid_io)
 
 add_library(railid_railid INTERFACE)
 add_library(railid::railid ALIAS railid_railid)

@@ -3,8 +3,9 @@
 // parameter file, compute the contact-force FRF of the four wheels at a few
 // frequencies, and fit the track and contact parameters to a bundled record.
 //   frf_and_fit [DATA_DIR]   DATA_DIR: railid's datasets/ folder
-// Prints the |H_ii| per frequency and the fit's estimates; exit code 0 on a
-// converged fit, 1 otherwise, 2 on bad input.
+// Prints the |H_ii| per frequency and the fit's estimates against the
+// dataset's truth; exit code 0 when the fit converged to the truth within
+// 1e-4, 1 otherwise, 2 on bad input.
 #include <cmath>
 #include <complex>
 #include <cstdio>
@@ -41,13 +42,25 @@ int main(int argc, char** argv) {
     railid::FitOptions options;
     options.method = railid::FitMethod::kLocal;
     const railid::FitSummary fit = railid::Fit(dataset, options);
-    std::printf("fit: %s, %d iterations\n", fit.termination.c_str(),
-                fit.iterations);
+    std::printf("fit: %s, %d iterations\n",
+                fit.local.termination.ToString().c_str(), fit.local.iterations);
+    // The dataset is synthetic and noise-free: its "truth" block holds the
+    // values the record was made with, and the fit must recover them.
+    bool recovered = true;
     for (std::size_t m = 0; m < fit.free.size(); ++m) {
-      std::printf("  %-3s = %.6e (start %.6e)\n", fit.free[m].name.c_str(),
-                  fit.estimate[m], fit.initial[m]);
+      double truth = std::nan("");
+      for (const auto& [name, value] : dataset.truth) {
+        if (name == fit.free[m].name) truth = value;
+      }
+      const double error = std::abs(fit.estimate[m] - truth) / std::abs(truth);
+      recovered = recovered && error < 1e-4;
+      std::printf("  %-3s = %.6e (start %.6e, truth %.6e, error %.1e)\n",
+                  fit.free[m].name.c_str(), fit.estimate[m], fit.initial[m],
+                  truth, error);
     }
-    return fit.covariance_ok ? 0 : 1;
+    const bool converged =
+        fit.local.termination.kind == railid::TerminationKind::kConverged;
+    return converged && recovered ? 0 : 1;
   } catch (const railid::InputError& e) {
     std::fprintf(stderr, "frf_and_fit: %s\n", e.what());
     return 2;
