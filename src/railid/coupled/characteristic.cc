@@ -14,6 +14,7 @@
 #include "ceres/jet.h"
 #include "railid/core/check.h"
 #include "railid/core/complex.h"
+#include "railid/core/constants.h"
 #include "railid/track/green_function.h"
 #include "railid/track/root_continuation.h"
 #include "railid/vehicle/paper_vehicle.h"
@@ -26,8 +27,6 @@ using Cx = std::complex<double>;
 using Jet = ceres::Jet<double, 1>;
 using JetComplex = Complex<Jet>;
 using JetReceptance = std::array<std::array<JetComplex, 4>, 4>;
-
-constexpr double kPi = 3.14159265358979323846;
 
 /// w as a Jet whose lane is d/d(Re w): for holomorphic f(w) the lane of
 /// f(w_jet) is f'(w) (Cauchy-Riemann).
@@ -166,7 +165,7 @@ void FillPhysicalBlock(const CoupledModel& model,
                        CoupledMatrix* dA) {
   const DirectVehicle<double>& veh = model.vehicle;
   const double kH = model.params.contact.kH;
-  const Cx h = model.params.contact.sH + kH * w;
+  const Cx h = ContactImpedance(model.params.contact, w);
   const Cx w2 = w * w;
   constexpr int n = kVehicleDofs;
   // (M w^2 + C w + K) q + E^T F = 0: the contact force pushes the wheelset
@@ -454,7 +453,7 @@ AnalyticSample EvaluateCoupled(const CoupledModel& model,
   constexpr int body = n - 4;
   const DirectVehicle<double>& veh = model.vehicle;
   const double kH = model.params.contact.kH;
-  const Cx h = model.params.contact.sH + kH * w;
+  const Cx h = ContactImpedance(model.params.contact, w);
   const Cx w2 = w * w, two_w = 2.0 * w;
   using Square = Eigen::Matrix<Cx, n, n>;
   Square S, dS;

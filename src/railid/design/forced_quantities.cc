@@ -6,6 +6,7 @@
 #include <complex>
 #include <vector>
 
+#include "railid/core/constants.h"
 #include "railid/coupled/characteristic.h"
 #include "railid/design/quantities.h"
 #include "railid/design/quantity_functions.h"
@@ -14,8 +15,6 @@
 
 namespace railid {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Second-order section 1 + s/(Q w0) + s^2/w0^2 at s = i 2 pi f.
 std::complex<double> Quadratic(double f_hz, double f0_hz, double q) {

@@ -4,11 +4,10 @@
 #include <cmath>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 
 namespace railid {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 // Series connection of two impedances (fe_equivalent.h).
 std::complex<double> Series(std::complex<double> a, std::complex<double> b) {

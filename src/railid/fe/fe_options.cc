@@ -6,12 +6,12 @@
 #include <cmath>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/fe/fe_track.h"
 
 namespace railid {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The margin is at least this long [m] and this many 1/beta.
 constexpr double kMinimumMargin = 10.0;
 constexpr double kMarginDecayLengths = 12.0;

@@ -8,6 +8,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/response/record.h"
 
 namespace railid {
@@ -68,7 +69,7 @@ std::vector<double> Upsample(const std::vector<double>& x, int q) {
   const std::size_t gap = np - n + 1;
   for (std::size_t k = n; k < np; ++k) {
     const double u = static_cast<double>(k - n + 1) / gap;
-    const double w = 0.5 - 0.5 * std::cos(3.14159265358979323846 * u);
+    const double w = 0.5 - 0.5 * std::cos(kPi * u);
     padded[k] = (1.0 - w) * x.back() + w * x.front();
   }
   Eigen::FFT<double> fft;

@@ -7,12 +7,11 @@
 #include <cmath>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/track/green_function.h"
 
 namespace railid {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // The mesh rule needs roots off Re lambda = 0: an undamped foundation is
 // given this fraction of critical damping for it (roots move continuously).

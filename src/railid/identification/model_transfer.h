@@ -17,6 +17,7 @@
 
 #include "ceres/jet.h"
 #include "railid/core/complex.h"
+#include "railid/core/constants.h"
 #include "railid/coupled/characteristic.h"
 #include "railid/track/green_function.h"
 #include "railid/vehicle/direct_vehicle.h"
@@ -57,13 +58,13 @@ bool TrackAndContact(const Parameters<T>& p,
                      double frequency_hz,
                      std::array<std::array<Complex<T>, 4>, 4>* G,
                      Complex<T>* h) {
-  const Complex<T> w(T(0.0), T(6.283185307179586 * frequency_hz));
+  const Complex<T> w(T(0.0), T(kTwoPi * frequency_hz));
   const TrackRoots<T> roots = SolveTrackRoots<T>(p.track, p.v, w);
   if (!roots.valid) return false;
   std::array<T, 4> L;
   for (int i = 0; i < 4; ++i) L[i] = T(reference.L[i]);
   *G = ReceptanceMatrix<T>(roots, L);
-  *h = Complex<T>(p.contact.sH) + w * p.contact.kH;
+  *h = ContactImpedance(p.contact, w);
   return true;
 }
 
@@ -81,7 +82,7 @@ bool ContactForceMatrixT(const Parameters<T>& p,
   constexpr int kN = Lanes::kLanes;
   constexpr int n = kVehicleDofs;
   constexpr int size = kCoupledSize;
-  const Complex<T> w(T(0.0), T(6.283185307179586 * frequency_hz));
+  const Complex<T> w(T(0.0), T(kTwoPi * frequency_hz));
   std::array<std::array<Complex<T>, 4>, 4> G;
   Complex<T> h;
   if (!TrackAndContact(p, reference, frequency_hz, &G, &h)) return false;

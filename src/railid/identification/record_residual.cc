@@ -7,6 +7,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/core/error.h"
 #include "railid/coupled/static_solution.h"
 #include "railid/identification/model_transfer.h"
@@ -16,7 +17,6 @@ namespace railid {
 namespace {
 
 constexpr int kStencil = 6;  // Lagrange points per interpolation
-constexpr double kPi = 3.14159265358979323846;
 
 // Parameters that leave the vehicle's matrices unchanged (v is in no group:
 // it also sets the air drag).

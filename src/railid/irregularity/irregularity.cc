@@ -11,12 +11,11 @@
 #include <string>
 #include <vector>
 
+#include "railid/core/constants.h"
 #include "railid/core/error.h"
 
 namespace railid {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A measured profile may fall short of the sample grid by this much (relative
 // to the magnitude of the grid's end positions, at least 1 m) before it is an

@@ -10,12 +10,11 @@
 #include <vector>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/core/error.h"
 
 namespace railid {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // German (DB / ORE B176) vertical profile [m^2 rad/m], [rad/m].
 constexpr double kGermanAvLow = 4.032e-7;

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 
 namespace railid {
 namespace internal {
@@ -17,7 +18,6 @@ namespace {
 
 using Cx = std::complex<double>;
 
-constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // A failed step across which the analytic prediction |D'/D dw| is below this
 // at both ends (D should be nearly constant there, yet it is not) is
@@ -491,9 +491,8 @@ std::vector<std::complex<double>> ContourMoments(
   std::vector<std::complex<double>> s(p_max + 1, 0.0);
   for (const BoundarySample& sample : samples) {
     const std::complex<double> zeta = (sample.w - centre) / scale;
-    std::complex<double> term =
-        sample.weight * sample.log_derivative /
-        std::complex<double>(0.0, 6.28318530717958647692);
+    std::complex<double> term = sample.weight * sample.log_derivative /
+                                std::complex<double>(0.0, kTwoPi);
     for (int p = 0; p <= p_max; ++p, term *= zeta) s[p] += term;
   }
   return s;

@@ -12,6 +12,7 @@
 #include <utility>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 
 namespace railid {
 namespace {
@@ -25,7 +26,6 @@ using internal::EdgeTrace;
 using internal::HalfSize;
 using internal::Tracer;
 
-constexpr double kTwoPi = 6.28318530717958647692;
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 // Splits at 0.5 +- kSplitOffset of the box (sign alternating with depth), so
 // that zeros placed symmetrically in the region do not land on cuts.

@@ -11,6 +11,8 @@
 #include <cmath>
 #include <string>
 
+#include "railid/core/constants.h"
+
 namespace railid {
 
 /// Beam on damped Winkler foundation, both rails together (paper eq. 2).
@@ -54,6 +56,15 @@ struct ContactParameters {
   T sH = T(2.5e9);  ///< contact stiffness [N/m]
   T kH = T(0.0);    ///< contact damping [N s/m]
 };
+
+/// The impedance of the linearised Hertz contact at the Laplace variable w,
+/// h(w) = sH + kH w [N/m]: spring and damper in parallel, the s_H + k_H w of
+/// the paper's eq. 20 (erratum 5; docs/model.md, "Characteristic
+/// functions"). W is std::complex<T> (or any type with T + T * W).
+template <typename T, typename W>
+W ContactImpedance(const ContactParameters<T>& contact, const W& w) {
+  return contact.sH + contact.kH * w;
+}
 
 /// The 43 parameters of the paper plus gravity.
 template <typename T>
@@ -181,7 +192,7 @@ DerivedQuantities<T> Derive(const Parameters<T>& p) {
   d.alpha = p.v / d.v_cr;
   d.zeta = p.track.k / (T(2.0) * sqrt(p.track.s * d.rhoA));
   d.omega_cut = sqrt(p.track.s / d.rhoA);
-  d.f_cut_hz = d.omega_cut / T(2.0 * 3.14159265358979323846);
+  d.f_cut_hz = d.omega_cut / T(2.0 * kPi);
   d.decay_rate = p.track.k / (T(2.0) * d.rhoA);
   d.static_track_stiffness = T(2.0) * p.track.s / d.beta;
   d.total_mass = T(0.0);

@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/response/frf.h"
 #include "railid/track/green_function.h"
 
@@ -19,7 +20,6 @@ using Cx = std::complex<double>;
 using Matrix12d = Eigen::Matrix<double, 12, 12>;
 using Matrix12cd = Eigen::Matrix<Cx, 12, 12>;
 
-constexpr double kTwoPi = 6.283185307179586;
 /// Warm start: the predictor step |lambda' dOmega| and the Newton correction
 /// must each stay below this fraction of the root's distance to the others.
 constexpr double kMaxStepFraction = 0.1;
@@ -540,7 +540,8 @@ bool ContactForceEvaluator::System(double frequency_hz,
   if (!Roots(omega, workspace, &roots, &residues)) return false;
   Receptance(roots, residues, Y);
   const Cx w(0.0, omega);
-  Y->diagonal().array() += Inv(sH_ + kH_ * w);  // I/h + G
+  // I/h + G
+  Y->diagonal().array() += Inv(ContactImpedance<double>({sH_, kH_}, w));
   *S = WheelsetDynamicStiffness(w);
   return true;
 }

@@ -5,11 +5,11 @@
 #include <cmath>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 
 namespace railid {
 namespace {
 
-constexpr double kTwoPi = 6.283185307179586;
 using Vector14 = Eigen::Matrix<std::complex<double>, kCoupledSize, 1>;
 
 // Solves the scaled block system for the irregularities r at the wheels:
@@ -20,8 +20,7 @@ bool SolveForced(const CoupledModel& model,
                  Eigen::Matrix<std::complex<double>, kCoupledSize, 4>* x) {
   CoupledMatrix A, dA;
   if (!CoupledBlockMatrix(model, w, &A, &dA)) return false;
-  const std::complex<double> h =
-      model.params.contact.sH + model.params.contact.kH * w;
+  const std::complex<double> h = ContactImpedance(model.params.contact, w);
   Eigen::Matrix<std::complex<double>, kCoupledSize, 4> b;
   b.setZero();
   b.bottomRows<4>() = h * r;
@@ -49,8 +48,7 @@ FrequencyResponse ComputeFrequencyResponse(const CoupledModel& model,
   out.ok = SolveForced(model, {0.0, omega}, r, &x);
   if (!out.ok) return out;
   const std::complex<double> w(0.0, omega);
-  const std::complex<double> h =
-      model.params.contact.sH + model.params.contact.kH * w;
+  const std::complex<double> h = ContactImpedance(model.params.contact, w);
   for (int d = 0; d < kVehicleDofs; ++d) out.coordinates(d) = x(d, 0);
   for (int i = 0; i < 4; ++i) {
     out.contact_force[i] = x(kVehicleDofs + i, 0);
@@ -78,7 +76,7 @@ bool ContactForceMatrixWithDerivative(const CoupledModel& model,
   CoupledMatrix A, dA;
   if (!CoupledBlockMatrix(model, w, &A, &dA)) return false;
   const double kH = model.params.contact.kH;
-  const std::complex<double> h = model.params.contact.sH + kH * w;
+  const std::complex<double> h = ContactImpedance(model.params.contact, w);
   // Scaled unknowns y = diag(C)^-1 x solve A y = diag(R) b, b = h [0; I];
   // differentiating, A y' = diag(R) b' - A' y with b' = kH [0; I].
   const auto R = model.row_scale.cast<std::complex<double>>().asDiagonal();

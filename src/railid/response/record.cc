@@ -10,6 +10,7 @@
 #include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/core/error.h"
 #include "railid/coupled/static_solution.h"
 #include "railid/response/fast_frf.h"
@@ -18,7 +19,6 @@
 namespace railid {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 // The anti-aliasing taper runs from this fraction of the record's Nyquist
 // frequency to the Nyquist frequency itself, so that nothing aliases into
 // the record (the record is exact below it; kRecordExactFraction in

@@ -7,14 +7,13 @@
 #include <cmath>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 #include "railid/coupled/characteristic.h"
 #include "railid/track/branch_points.h"
 #include "railid/vehicle/vehicle_modes.h"
 
 namespace railid {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 // Normalises a null vector to 1 on the coordinate with the largest
 // kinetic-energy share and names it.
@@ -51,8 +50,7 @@ ModeVector NullVector(const CoupledModel& model,
       svd.matrixV()
           .col(kCoupledSize - 1 - j)
           .cwiseProduct(model.column_scale.cast<std::complex<double>>());
-  const std::complex<double> h =
-      model.params.contact.sH + model.params.contact.kH * w;
+  const std::complex<double> h = ContactImpedance(model.params.contact, w);
   ModeVector out;
   for (int d = 0; d < kVehicleDofs; ++d) out.shape[d] = x(d);
   for (int i = 0; i < 4; ++i) {

@@ -7,11 +7,10 @@
 #include <cmath>
 
 #include "railid/core/check.h"
+#include "railid/core/constants.h"
 
 namespace railid {
 namespace {
-
-constexpr double kTwoPi = 6.283185307179586;
 
 Eigen::MatrixXd FirstOrderMatrix(const Eigen::MatrixXd& M,
                                  const Eigen::MatrixXd& C,
