@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "option_names.h"
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/io/csv_import.h"
@@ -27,13 +28,21 @@ struct Options {
   bool quiet = false;
 };
 
+// The flag of each LoadForceCsv argument that names an error.
+const FieldFlags kImportFlags = {{"sample_rate", "--rate"}, {"x0", "--x0"}};
+
 void Run(const Options& a) {
   std::vector<std::string> inputs = {a.forces_path, a.params_path};
   if (!a.irregularity_path.empty()) inputs.push_back(a.irregularity_path);
   CheckOutputPath(a.out_path, inputs);
   Dataset d;
   d.params = LoadParametersFile(a.params_path);
-  const ForceCsv forces = LoadForceCsv(a.forces_path, a.rate, a.x0);
+  ForceCsv forces;
+  try {
+    forces = LoadForceCsv(a.forces_path, a.rate, a.x0, "--rate");
+  } catch (const InputError& e) {
+    throw WithFlags(e, kImportFlags);
+  }
   d.record = forces.record;
   if (!a.irregularity_path.empty()) {
     d.irregularity = LoadProfileGridCsv(a.irregularity_path);

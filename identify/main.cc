@@ -12,6 +12,7 @@
 #include "fit_command.h"
 #include "frf_command.h"
 #include "import_command.h"
+#include "option_names.h"
 #include "profile_command.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
@@ -25,6 +26,10 @@ namespace {
 
 constexpr int kExitBadInput = 2;
 constexpr int kExitInternalError = 3;
+
+// Options that any command may take, by the name the library gives them:
+// MpiSession names "mpi" when the MPI library cannot run threads.
+const railid::FieldFlags kProcessFlags = {{"mpi", "--mpi"}};
 
 int InternalError(const std::string& message) {
   std::cerr << "identify: internal error (this is a bug in railid, please "
@@ -65,7 +70,8 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const railid::InputError& e) {
-    std::cerr << "identify: error: " << e.what() << "\n";
+    std::cerr << "identify: error: "
+              << railid::WithFlags(e, kProcessFlags).what() << "\n";
     return kExitBadInput;
   } catch (const railid::InternalError& e) {
     return InternalError(e.what());

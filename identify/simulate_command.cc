@@ -9,13 +9,14 @@
 #include <string>
 #include <vector>
 
+#include "option_names.h"
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
 #include "railid/data/band.h"
 #include "railid/fe/fe_support.h"
-#include "railid/io/fe_support_json.h"
 #include "railid/io/dataset_json.h"
+#include "railid/io/fe_support_json.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
 #include "railid/workflows/simulate.h"
@@ -45,6 +46,32 @@ struct Options {
   std::string out_path;
   bool quiet = false;
 };
+
+// The flag of each SimulateOptions field that names an error.
+const FieldFlags kSimulateFlags = {{"sample_rate", "--rate"},
+                                   {"duration", "--duration"},
+                                   {"noise_sigma", "--noise"},
+                                   {"noise_relative", "--noise"},
+                                   {"oversampling", "--oversampling"},
+                                   {"x0", "--x0"},
+                                   {"profile_dx", "--dx"},
+                                   {"free", "--free"},
+                                   {"band_hz", "--band"},
+                                   {"fe_support", "--support"},
+                                   {"fe_contact", "--contact"}};
+
+// Simulate with its errors naming the flags instead of the fields.
+SimulationResult SimulateNamingFlags(const Parameters<double>& p,
+                                     const std::string& params_file,
+                                     const IrregularityInput& irregularity,
+                                     const std::string& irregularity_file,
+                                     const SimulateOptions& o) {
+  try {
+    return Simulate(p, params_file, irregularity, irregularity_file, o);
+  } catch (const InputError& e) {
+    throw WithFlags(e, kSimulateFlags);
+  }
+}
 
 // "150" (N) or "2%" (of the dynamic rms).
 void ParseNoise(const std::string& text, SimulateOptions* o) {
@@ -182,8 +209,8 @@ void Run(const Options& a) {
     o.description = "Synthetic record (identify simulate, " + engine + ") of " +
                     a.params_path + " on " + a.irregularity_path;
   }
-  const SimulationResult r =
-      Simulate(p, a.params_path, irregularity, a.irregularity_path, o);
+  const SimulationResult r = SimulateNamingFlags(
+      p, a.params_path, irregularity, a.irregularity_path, o);
   const Dataset& d = r.dataset;
   if (!a.quiet) {
     for (const std::string& note : r.notes)

@@ -59,7 +59,7 @@ TEST(SimulateFeEngine, LibraryCallWritesTheSameRecordAsTheExactEngine) {
   EXPECT_EQ(testing::CatchInputError([&] {
               Simulate(p, kManchester, spec, "", o);
             }).where(),
-            "--contact");
+            "fe_contact");
 }
 
 TEST(SimulateFeEngine, CommandWritesADatasetWithDiscreteSupportAndHertz) {

@@ -24,8 +24,9 @@ using ::testing::HasSubstr;
 
 constexpr char kFile[] = "forces.csv";
 
+// The rate named in messages as the command line names it.
 ForceCsv Parse(const std::string& text, double rate = 4.0, double x0 = 0.0) {
-  return ParseForceCsv(text, kFile, rate, x0);
+  return ParseForceCsv(text, kFile, rate, x0, "--rate");
 }
 
 void ExpectError(const std::string& text,
@@ -205,11 +206,25 @@ TEST(ForceCsvError, TooFewRows) {
 TEST(ForceCsvError, BadRateAndX0NameTheOption) {
   const InputError rate = CatchInputError(
       [] { ParseForceCsv("1,2,3,4\n1,2,3,4\n", kFile, 0.0, 0.0); });
-  EXPECT_EQ(rate.where(), "--rate");
+  EXPECT_EQ(rate.where(), "sample_rate");
   EXPECT_THAT(rate.detail(), HasSubstr("positive"));
   const InputError x0 = CatchInputError(
       [] { ParseForceCsv("1,2,3,4\n1,2,3,4\n", kFile, 1.0, std::nan("")); });
-  EXPECT_EQ(x0.where(), "--x0");
+  EXPECT_EQ(x0.where(), "x0");
+}
+
+TEST(ForceCsvError, WrongTimeNamesTheRateAsTheCallerDoes) {
+  const std::string text = "0,1,2,3,4\n0.5,5,6,7,8\n";
+  const InputError by_field = CatchInputError(
+      [&] { ParseForceCsv(text, kFile, 4.0, 0.0); });
+  EXPECT_EQ(by_field.where(), "line 2, column 1");
+  EXPECT_THAT(by_field.detail(),
+              HasSubstr("expected uniform sampling at sample_rate 4 Hz"));
+  const InputError by_flag = CatchInputError(
+      [&] { ParseForceCsv(text, kFile, 4.0, 0.0, "--rate"); });
+  EXPECT_THAT(by_flag.detail(),
+              HasSubstr("expected uniform sampling at --rate 4 Hz, to 1 % of "
+                        "a sample period"));
 }
 
 TEST(ForceCsvError, MissingFile) {

@@ -11,6 +11,7 @@
 #include <complex>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 
 #include "railid/coupled/static_solution.h"
 #include "railid/io/dataset_json.h"
@@ -166,18 +167,58 @@ TEST(Simulate, RejectsStandingAndUnstableVehiclesAndBadOptions) {
   o.duration = -1.0;
   EXPECT_EQ(
       CatchInputError([&] { Simulate(p, "P.json", spec, "", o); }).where(),
-      "--duration");
+      "duration");
   o = {};
   o.noise_sigma = 10.0;
   o.noise_relative = 0.02;
   EXPECT_EQ(
       CatchInputError([&] { Simulate(p, "P.json", spec, "", o); }).where(),
-      "--noise");
+      "noise_relative");
   o = {};
   o.free = {"sh"};
   EXPECT_EQ(
       CatchInputError([&] { Simulate(p, "P.json", spec, "", o); }).where(),
-      "--free");
+      "free");
+}
+
+TEST(SimulateOptions, ValidateNamesTheField) {
+  EXPECT_NO_THROW(SimulateOptions().Validate());
+  const auto where = [](const std::function<void(SimulateOptions*)>& change) {
+    SimulateOptions o;
+    change(&o);
+    return CatchInputError([&] { o.Validate(); }).where();
+  };
+  EXPECT_EQ(where([](SimulateOptions* o) { o->sample_rate = 0.0; }),
+            "sample_rate");
+  EXPECT_EQ(where([](SimulateOptions* o) { o->noise_sigma = -1.0; }),
+            "noise_sigma");
+  EXPECT_EQ(where([](SimulateOptions* o) { o->oversampling = 0; }),
+            "oversampling");
+  EXPECT_EQ(where([](SimulateOptions* o) { o->x0 = NAN; }), "x0");
+  EXPECT_EQ(where([](SimulateOptions* o) { o->profile_dx = 0.0; }),
+            "profile_dx");
+  EXPECT_EQ(where([](SimulateOptions* o) { o->truth = {"sh"}; }), "truth");
+  EXPECT_EQ(where([](SimulateOptions* o) {
+              o->band_hz = std::array<double, 2>{5.0, 2.0};
+            }),
+            "band_hz");
+  EXPECT_EQ(where([](SimulateOptions* o) { o->fe_support = FeSupport(); }),
+            "fe_support");
+}
+
+TEST(SimulateCommand, OptionErrorsNameTheFlag) {
+  const testing::TempDir dir("railid_simulate");
+  dir.File("h.json", kHarmonicSpec);
+  const testing::RunResult r = testing::RunIdentify({"simulate",
+                                                     "--params",
+                                                     kManchester,
+                                                     "--irregularity",
+                                                     dir.Path("h.json"),
+                                                     "--dx",
+                                                     "-1"});
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_THAT(r.err,
+              HasSubstr("identify: error: --dx: expected a grid spacing > 0 m"));
 }
 
 TEST(SimulateCommand, WritesADatasetThatLoads) {

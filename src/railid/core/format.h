@@ -9,10 +9,17 @@
 
 namespace railid {
 
+/// x as printf's "%.*g" with `significant` digits (what an ostream with
+/// precision(significant) prints, too). 17 digits give the double back.
 inline std::string FormatNumber(double x, int significant = 6) {
   char buffer[40];
   std::snprintf(buffer, sizeof buffer, "%.*g", significant, x);
   return buffer;
+}
+
+/// A length in a message: FormatNumber(x, significant) + " m".
+inline std::string FormatMetres(double x, int significant = 6) {
+  return FormatNumber(x, significant) + " m";
 }
 
 }  // namespace railid

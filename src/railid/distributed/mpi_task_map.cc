@@ -239,8 +239,9 @@ MpiSession::MpiSession() {
   MPI_Init_thread(nullptr, nullptr, MPI_THREAD_FUNNELED, &provided);
   if (provided < MPI_THREAD_FUNNELED) {
     MPI_Finalize();
+    // "mpi": the process-wide request for MPI (the CLI's --mpi).
     throw InputError("",
-                     "--mpi",
+                     "mpi",
                      "the MPI library does not allow threads "
                      "(MPI_THREAD_FUNNELED), which rank 0's worker needs");
   }

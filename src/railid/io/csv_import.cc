@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cctype>
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,11 +13,11 @@
 #include <iterator>
 #include <limits>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "railid/core/error.h"
 #include "railid/core/format.h"
+#include "railid/core/parse.h"
 
 namespace railid {
 namespace {
@@ -56,22 +55,6 @@ std::string CellWhere(std::size_t line, std::size_t column) {
 
 std::string Columns(std::size_t n) {
   return std::to_string(n) + (n == 1 ? " column" : " columns");
-}
-
-// Parses a whole field as a double; false when it is not a number.
-bool ParseDouble(const std::string& field, double* x, bool* out_of_range) {
-  *out_of_range = false;
-  const char* begin = field.data();
-  const char* const end = field.data() + field.size();
-  if (begin != end && *begin == '+') ++begin;
-  if (begin == end) return false;
-  const std::from_chars_result result = std::from_chars(begin, end, *x);
-  if (result.ptr != end) return false;
-  if (result.ec == std::errc::result_out_of_range) {
-    *out_of_range = true;
-    return false;
-  }
-  return result.ec == std::errc();
 }
 
 bool LooksNumeric(const std::string& field) {
@@ -242,17 +225,18 @@ constexpr char kProfileLayout[] = "x [m], r [m]";
 ForceCsv ParseForceCsv(const std::string& text,
                        const std::string& file,
                        double sample_rate,
-                       double x0) {
+                       double x0,
+                       const std::string& sample_rate_name) {
   if (!(std::isfinite(sample_rate) && sample_rate > 0.0)) {
     throw InputError("",
-                     "--rate",
+                     "sample_rate",
                      FormatNumber(sample_rate, 9) +
                          " is not a valid sample rate: expected a positive, "
                          "finite number in Hz");
   }
   if (!std::isfinite(x0)) {
     throw InputError("",
-                     "--x0",
+                     "x0",
                      FormatNumber(x0, 9) +
                          " is not a valid carbody-centre position at the "
                          "first sample: expected a finite number in m");
@@ -314,7 +298,7 @@ ForceCsv ParseForceCsv(const std::string& text,
                   " Hz) = " + FormatNumber(expected, 9) +
                   " s (t_0 = " + FormatNumber(out.t_first, 9) + " s on line " +
                   std::to_string(table.rows.front().line) +
-                  "): expected uniform sampling at --rate " +
+                  "): expected uniform sampling at " + sample_rate_name + " " +
                   FormatNumber(sample_rate, 9) +
                   " Hz, to 1 % of a sample period");
         }
@@ -333,12 +317,16 @@ ForceCsv ParseForceCsv(const std::string& text,
   return out;
 }
 
-ForceCsv LoadForceCsv(const std::string& path, double sample_rate, double x0) {
+ForceCsv LoadForceCsv(const std::string& path,
+                      double sample_rate,
+                      double x0,
+                      const std::string& sample_rate_name) {
   return ParseForceCsv(
       ReadWholeFile(path, std::string("a force CSV: ") + kForceLayout),
       path,
       sample_rate,
-      x0);
+      x0,
+      sample_rate_name);
 }
 
 SampledProfile ParseProfileGridCsv(const std::string& text,

@@ -43,18 +43,24 @@ struct ForceCsv {
 };
 
 /// Parses the force CSV `text` (`file` labels the errors). `sample_rate`
-/// [Hz] must be positive and finite (else InputError at "--rate"), `x0` [m]
-/// finite (else at "--x0"); the carbody centre is at x0 at the first sample.
-/// A time column is checked against the sample rate (kCsvTimeTolerance) and
-/// otherwise dropped: sample n is at t = n / sample_rate (its origin is the
-/// first row). At least 2 data rows.
+/// [Hz] must be positive and finite (else InputError at "sample_rate"), `x0`
+/// [m] finite (else at "x0"); the carbody centre is at x0 at the first
+/// sample. A time column is checked against the sample rate
+/// (kCsvTimeTolerance) and otherwise dropped: sample n is at t = n /
+/// sample_rate (its origin is the first row). At least 2 data rows. A time
+/// that does not fit names the rate as `sample_rate_name` ("expected uniform
+/// sampling at sample_rate 100 Hz"; the command line passes its flag).
 ForceCsv ParseForceCsv(const std::string& text,
                        const std::string& file,
                        double sample_rate,
-                       double x0);
+                       double x0,
+                       const std::string& sample_rate_name = "sample_rate");
 
 /// ParseForceCsv of the file at `path` (unreadable file: InputError).
-ForceCsv LoadForceCsv(const std::string& path, double sample_rate, double x0);
+ForceCsv LoadForceCsv(const std::string& path,
+                      double sample_rate,
+                      double x0,
+                      const std::string& sample_rate_name = "sample_rate");
 
 /// Parses the irregularity CSV `text`: two columns x [m], r [m], at least 2
 /// rows, x increasing on a uniform grid (kCsvGridTolerance; otherwise an

@@ -4,9 +4,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/io/json_input.h"
 
 namespace railid {
@@ -92,13 +92,6 @@ void ReadValues(const json& object,
       *SeatField(seat, k.name) = x;
     }
   }
-}
-
-std::string Metres(double x) {
-  std::ostringstream s;
-  s.precision(10);
-  s << x << " m";
-  return s.str();
 }
 
 }  // namespace
@@ -198,17 +191,17 @@ FeSupport FeSupportFromJson(const json& j,
       seg.x_end =
           ReadNumberMember(list[i], "x_end", seg_at, {"segment end", "m"});
       if (!(seg.x_end > seg.x_start)) {
-        seg_at.Child("x_end").Fail(Metres(seg.x_end) +
+        seg_at.Child("x_end").Fail(FormatMetres(seg.x_end, 10) +
                                    " is not a valid segment end: expected a "
                                    "position greater than x_start = " +
-                                   Metres(seg.x_start));
+                                   FormatMetres(seg.x_start, 10));
       }
       if (!out.segments.empty() && seg.x_start < out.segments.back().x_end) {
         seg_at.Child("x_start").Fail(
-            Metres(seg.x_start) +
+            FormatMetres(seg.x_start, 10) +
             " is not a valid segment start: segments must be listed in "
             "increasing x without overlap; the previous one ends at " +
-            Metres(out.segments.back().x_end));
+            FormatMetres(out.segments.back().x_end, 10));
       }
       ReadValues(list[i], seg_at, out.type, &seg.winkler, &seg.seat);
       out.segments.push_back(seg);

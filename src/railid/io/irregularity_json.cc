@@ -5,7 +5,6 @@
 #include "railid/io/irregularity_json.h"
 
 #include <cerrno>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -16,10 +15,11 @@
 #include <optional>
 #include <sstream>
 #include <string>
-#include <system_error>
 #include <vector>
 
 #include "railid/core/error.h"
+#include "railid/core/format.h"
+#include "railid/core/parse.h"
 #include "railid/io/json_input.h"
 
 namespace railid {
@@ -40,13 +40,6 @@ constexpr char kKindList[] =
     "\"spectrum\", \"harmonic\", \"dip\", \"joints\" or \"profile_file\"";
 
 std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
-
-std::string Format(double x) {
-  std::ostringstream out;
-  out.precision(17);
-  out << x;
-  return out.str();
-}
 
 std::vector<std::string> SpectrumNames() {
   std::vector<std::string> names;
@@ -228,7 +221,7 @@ JointsComponent ReadJoints(const json& d, const JsonPath& at) {
         .Fail(DescribeJsonValue(d.at("spacing_m")) +
               " is not a valid joint spacing: expected a rail length in m "
               "greater than the dip length length_m = " +
-              Format(out.length) + " m");
+              FormatNumber(out.length, 17) + " m");
   }
   return out;
 }
@@ -359,22 +352,6 @@ std::string Trim(const std::string& s) {
   return s.substr(begin, end - begin + 1);
 }
 
-// Parses a whole field as a double; false when it is not a number.
-bool ParseDouble(const std::string& field, double* x, bool* out_of_range) {
-  *out_of_range = false;
-  const char* begin = field.data();
-  const char* const end = field.data() + field.size();
-  if (begin != end && *begin == '+') ++begin;
-  if (begin == end) return false;
-  const std::from_chars_result result = std::from_chars(begin, end, *x);
-  if (result.ptr != end) return false;
-  if (result.ec == std::errc::result_out_of_range) {
-    *out_of_range = true;
-    return false;
-  }
-  return result.ec == std::errc();
-}
-
 double ReadCsvNumber(const std::string& field,
                      const std::string& path,
                      std::size_t line,
@@ -485,12 +462,13 @@ ProfileComponent ParseProfileCsv(const std::string& text,
     const double r =
         ReadCsvNumber(fields[1], path, line_number, 2, "irregularity r");
     if (!out.x.empty() && !(x > out.x.back())) {
-      throw InputError(path,
-                       "line " + std::to_string(line_number) + ", column 1",
-                       "x = " + Format(x) + " m is not greater than x = " +
-                           Format(out.x.back()) + " m on line " +
-                           std::to_string(previous_line) +
-                           ": expected strictly increasing positions x in m");
+      throw InputError(
+          path,
+          "line " + std::to_string(line_number) + ", column 1",
+          "x = " + FormatNumber(x, 17) +
+              " m is not greater than x = " + FormatNumber(out.x.back(), 17) +
+              " m on line " + std::to_string(previous_line) +
+              ": expected strictly increasing positions x in m");
     }
     out.x.push_back(x);
     out.r.push_back(r);

@@ -8,6 +8,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/identification/free_parameters.h"
 
 namespace railid {
@@ -16,76 +17,68 @@ namespace {
 // Longest record accepted, in samples per channel (memory ~ 8 x this x 8 B).
 constexpr double kMaxSamples = 5e7;
 
-std::string Metres(double x) {
-  std::ostringstream s;
-  s.precision(6);
-  s << x << " m";
-  return s.str();
-}
-
 double RoundTo(double x, double resolution) {
   return resolution > 0.0 ? std::round(x / resolution) * resolution : x;
 }
 
-void CheckOptions(const SimulateOptions& o) {
-  const auto fail = [](const std::string& option, const std::string& what) {
-    throw InputError("", option, what);
+}  // namespace
+
+void SimulateOptions::Validate() const {
+  const auto fail = [](const std::string& field, const std::string& what) {
+    throw InputError("", field, what);
   };
-  if (!(o.sample_rate > 0.0 && o.sample_rate <= 1e7))
-    fail("--rate",
-         std::to_string(o.sample_rate) +
+  if (!(sample_rate > 0.0 && sample_rate <= 1e7))
+    fail("sample_rate",
+         std::to_string(sample_rate) +
              " Hz: expected a sample rate in (0, 1e7] Hz");
-  if (!(o.duration > 0.0) || !(o.duration * o.sample_rate <= kMaxSamples))
-    fail("--duration",
-         std::to_string(o.duration) +
+  if (!(duration > 0.0) || !(duration * sample_rate <= kMaxSamples))
+    fail("duration",
+         std::to_string(duration) +
              " s: expected a duration > 0 s and at most 5e7 "
              "samples at the sample rate");
-  if (std::llround(o.duration * o.sample_rate) < 2)
-    fail("--duration", "the record would have fewer than 2 samples");
-  if (!(o.noise_sigma >= 0.0) || !std::isfinite(o.noise_sigma))
-    fail("--noise", "expected a noise level >= 0 N (or a percentage)");
-  if (!(o.noise_relative >= 0.0 && o.noise_relative <= 10.0))
-    fail("--noise", "expected a relative noise level of 0..1000 %");
-  if (o.noise_sigma > 0.0 && o.noise_relative > 0.0)
-    fail("--noise", "give the noise either in N or in %, not both");
-  if (o.oversampling < 1 || o.oversampling > 16)
-    fail("--oversampling", "expected 1..16");
-  if (o.x0 && !std::isfinite(*o.x0))
-    fail("--x0", "expected a finite position in m");
-  if (!std::isnan(o.profile_dx) && !(o.profile_dx > 0.0))
-    fail("--dx", "expected a grid spacing > 0 m");
-  for (const std::string& name : o.free) {
+  if (std::llround(duration * sample_rate) < 2)
+    fail("duration", "the record would have fewer than 2 samples");
+  if (!(noise_sigma >= 0.0) || !std::isfinite(noise_sigma))
+    fail("noise_sigma", "expected a noise level >= 0 N (or a percentage)");
+  if (!(noise_relative >= 0.0 && noise_relative <= 10.0))
+    fail("noise_relative", "expected a relative noise level of 0..1000 %");
+  if (noise_sigma > 0.0 && noise_relative > 0.0)
+    fail("noise_relative", "give the noise either in N or in %, not both");
+  if (oversampling < 1 || oversampling > 16)
+    fail("oversampling", "expected 1..16");
+  if (x0 && !std::isfinite(*x0)) fail("x0", "expected a finite position in m");
+  if (!std::isnan(profile_dx) && !(profile_dx > 0.0))
+    fail("profile_dx", "expected a grid spacing > 0 m");
+  for (const std::string& name : free) {
     if (ParameterIndex(name) < 0)
-      fail("--free", "\"" + name + "\" is not one of the 43 paper parameters");
+      fail("free", "\"" + name + "\" is not one of the 43 paper parameters");
   }
-  for (const std::string& name : o.truth) {
+  for (const std::string& name : truth) {
     if (ParameterIndex(name) < 0)
-      fail("--truth", "\"" + name + "\" is not one of the 43 paper parameters");
+      fail("truth", "\"" + name + "\" is not one of the 43 paper parameters");
   }
-  if (o.band_hz &&
-      !((*o.band_hz)[0] >= 0.0 && (*o.band_hz)[0] < (*o.band_hz)[1]))
-    fail("--band", "expected 0 <= f_lo < f_hi Hz");
-  if (o.engine == SimulationEngine::kExact) {
-    if (o.fe_support)
-      fail("--support",
+  if (band_hz && !((*band_hz)[0] >= 0.0 && (*band_hz)[0] < (*band_hz)[1]))
+    fail("band_hz", "expected 0 <= f_lo < f_hi Hz");
+  if (engine == SimulationEngine::kExact) {
+    if (fe_support)
+      fail("fe_support",
            "a track support belongs to the finite-element engine; expected "
-           "--engine fe (the exact engine's track is the parameter set's "
-           "continuous foundation)");
-    if (o.fe_contact != FeContactLaw::kLinear)
-      fail("--contact",
+           "engine = SimulationEngine::kFe (the exact engine's track is the "
+           "parameter set's continuous foundation)");
+    if (fe_contact != FeContactLaw::kLinear)
+      fail("fe_contact",
            "the nonlinear Hertz contact belongs to the finite-element "
-           "engine; expected --engine fe (the exact engine is linear)");
+           "engine; expected engine = SimulationEngine::kFe (the exact "
+           "engine is linear)");
   }
 }
-
-}  // namespace
 
 SimulationResult Simulate(const Parameters<double>& params,
                           const std::string& params_file,
                           const IrregularityInput& irregularity,
                           const std::string& irregularity_file,
                           const SimulateOptions& o) {
-  CheckOptions(o);
+  o.Validate();
   if (!(params.v > 0.0)) {
     throw InputError(params_file,
                      "/v",
@@ -136,12 +129,15 @@ SimulationResult Simulate(const Parameters<double>& params,
     const double lo = x0 + rel[0], hi = x0 + rel[1];
     const double before = profile.x_start - lo, after = hi - profile.x_end();
     if (before > 0.0 || after > 0.0) {
-      std::string what = "the profile covers [" + Metres(profile.x_start) +
-                         ", " + Metres(profile.x_end()) +
+      std::string what = "the profile covers [" +
+                         FormatMetres(profile.x_start) + ", " +
+                         FormatMetres(profile.x_end()) +
                          "] but the record and its lead-in need [" +
-                         Metres(lo) + ", " + Metres(hi) + "]:";
-      if (before > 0.0) what += " " + Metres(before) + " missing at the start";
-      if (after > 0.0) what += " " + Metres(after) + " missing at the end";
+                         FormatMetres(lo) + ", " + FormatMetres(hi) + "]:";
+      if (before > 0.0)
+        what += " " + FormatMetres(before) + " missing at the start";
+      if (after > 0.0)
+        what += " " + FormatMetres(after) + " missing at the end";
       throw InputError(irregularity_file, "/values", what);
     }
   } else {
@@ -156,7 +152,7 @@ SimulationResult Simulate(const Parameters<double>& params,
         static_cast<std::size_t>(std::ceil((x0 + rel[1] - lo) / dx)) + 1;
     if (n > 2e8) {
       throw InputError("",
-                       "--dx",
+                       "profile_dx",
                        "the profile would need " + std::to_string(n) +
                            " points; expected a coarser grid");
     }

@@ -30,12 +30,15 @@ enum class SimulationEngine {
   kFe,     ///< finite-element track, time domain (fe/fe_record.h)
 };
 
+/// Options of Simulate. Validate() names a bad option by its field
+/// (InputError::where() == "sample_rate"); the command line maps fields to
+/// its flags.
 struct SimulateOptions {
   SimulationEngine engine = SimulationEngine::kExact;  ///< the engine
   /// FE only: the track support (nullopt: continuous, the parameter set's
-  /// s and k); InputError("--support") with the exact engine.
+  /// s and k); InputError at "fe_support" with the exact engine.
   std::optional<FeSupport> fe_support;
-  /// FE only: the contact law (InputError("--contact") with the exact
+  /// FE only: the contact law (InputError at "fe_contact" with the exact
   /// engine when not linear).
   FeContactLaw fe_contact = FeContactLaw::kLinear;
   double duration = 10.0;       ///< record length T [s]; n = round(T f_s)
@@ -65,6 +68,13 @@ struct SimulateOptions {
   std::optional<std::array<double, 2>> band_hz;  ///< fit block's band [Hz]
   /// Parameters written as truth (paper names; empty: s, k, sH, kH).
   std::vector<std::string> truth;
+
+  /// Throws InputError("", FIELD, ...) for the first bad field: sample_rate
+  /// in (0, 1e7] Hz, duration > 0 s with 2..5e7 samples, noise_sigma >= 0 N,
+  /// noise_relative in [0, 10] and not both, oversampling 1..16, finite x0,
+  /// profile_dx > 0 m (or NaN), free and truth paper names, band_hz
+  /// 0 <= lo < hi, and fe_support / fe_contact only with the FE engine.
+  void Validate() const;
 };
 
 struct SimulationResult {
@@ -80,7 +90,8 @@ struct SimulationResult {
   std::optional<FeRecord> fe;
 };
 
-/// Validates the options (InputError naming the option: "--duration", ...),
+/// Validates the options (SimulateOptions::Validate; a generated profile
+/// needing more than 2e8 points: InputError at "profile_dx"),
 /// requires v > 0 and a stable system (InputError at "/v" of params_file),
 /// checks that a sampled profile covers the span (InputError at
 /// `irregularity_file` "/values" naming the shortfall in metres), and
