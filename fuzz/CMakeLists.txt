@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 # libFuzzer programs, one per target of fuzz_targets.cc (docs/hardening.md);
 # tools/fuzz builds and runs them. The targets link a copy of only the
-# library sources the loaders need (19 of the library's), compiled with
+# library sources the loaders need (22 of the library's), compiled with
 # the fuzzer's coverage instrumentation and ASan + UBSan: the rest (spectra,
 # FE engine, identification) is template-heavy code the loaders never reach.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
@@ -14,12 +14,15 @@ set(RAILID_FUZZ_SANITIZERS address,undefined)
 set(RAILID_FUZZ_LOADER_SOURCES
   core/error.cc
   core/names.cc
+  core/parse.cc
+  data/band.cc
   data/dataset.cc
   design/algorithms.cc
   design/quantity_table.cc
   design/study.cc
   fe/fe_support.cc
   io/csv_import.cc
+  io/csv_rows.cc
   io/dataset_json.cc
   io/fe_support_json.cc
   io/irregularity_json.cc

@@ -18,15 +18,10 @@
 #include "railid/core/error.h"
 #include "railid/core/format.h"
 #include "railid/core/parse.h"
+#include "railid/io/csv_rows.h"
 
 namespace railid {
 namespace {
-
-// One line of content: its 1-based number and its trimmed fields.
-struct CsvRow {
-  std::size_t line = 0;
-  std::vector<std::string> fields;
-};
 
 // The content of a CSV file: an optional header and the data rows.
 struct CsvTable {
@@ -34,13 +29,6 @@ struct CsvTable {
   CsvRow header;
   std::vector<CsvRow> rows;
 };
-
-std::string Trim(const std::string& s) {
-  const std::size_t begin = s.find_first_not_of(" \t");
-  if (begin == std::string::npos) return "";
-  const std::size_t end = s.find_last_not_of(" \t");
-  return s.substr(begin, end - begin + 1);
-}
 
 std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
@@ -97,37 +85,14 @@ double ReadCell(const std::string& field,
 // when none of its fields is a number.
 CsvTable SplitCsv(const std::string& text) {
   CsvTable table;
-  std::size_t line_number = 0;
-  std::size_t start = 0;
   bool first_content = true;
-  while (start < text.size()) {
-    std::size_t end = text.find('\n', start);
-    if (end == std::string::npos) end = text.size();
-    std::string line = text.substr(start, end - start);
-    start = end + 1;
-    ++line_number;
-    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) {
-      line.erase(0, 3);  // UTF-8 byte-order mark
-    }
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    if (Trim(line).empty()) continue;
-    CsvRow row;
-    row.line = line_number;
-    std::size_t from = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', from);
-      row.fields.push_back(Trim(line.substr(from, comma - from)));
-      if (comma == std::string::npos) break;
-      from = comma + 1;
-    }
+  for (CsvRow& row : SplitCsvRows(text)) {
     if (first_content) {
       first_content = false;
       if (std::none_of(row.fields.begin(), row.fields.end(), LooksNumeric)) {
         for (std::string& name : row.fields) {
           if (name.size() >= 2 && name.front() == '"' && name.back() == '"') {
-            name = Trim(name.substr(1, name.size() - 2));
+            name = TrimBlanks(name.substr(1, name.size() - 2));
           }
         }
         table.has_header = true;
@@ -166,7 +131,7 @@ bool IsTimeName(std::string name) {
     const std::string s = suffix;
     if (name.size() > s.size() &&
         name.compare(name.size() - s.size(), s.size(), s) == 0) {
-      name = Trim(name.substr(0, name.size() - s.size()));
+      name = TrimBlanks(name.substr(0, name.size() - s.size()));
       break;
     }
   }

@@ -20,6 +20,7 @@
 #include "railid/core/error.h"
 #include "railid/core/format.h"
 #include "railid/core/parse.h"
+#include "railid/io/csv_rows.h"
 #include "railid/io/json_input.h"
 
 namespace railid {
@@ -232,9 +233,7 @@ ProfileComponent ReadProfileFile(const json& value, const JsonPath& at) {
   return LoadProfileCsv(path);
 }
 
-IrregularityComponent ReadComponent(const json& c,
-                                    const JsonPath& at,
-                                    const std::string& file) {
+IrregularityComponent ReadComponent(const json& c, const JsonPath& at) {
   if (!c.is_object()) {
     at.Fail("expected a JSON object with one irregularity component (key " +
             std::string(kKindList) + "), found " + DescribeJsonValue(c));
@@ -291,7 +290,7 @@ IrregularitySpec SpecFromJson(const json& j, const std::string& file) {
   }
   for (std::size_t i = 0; i < components.size(); ++i) {
     spec.components.push_back(
-        ReadComponent(components[i], components_at.Child(i), file));
+        ReadComponent(components[i], components_at.Child(i)));
   }
   return spec;
 }
@@ -344,13 +343,6 @@ std::optional<NumberSpec> NumberSpecOf(const std::string& pointer) {
 
 // ----------------------------------------------------------------------------
 // CSV.
-
-std::string Trim(const std::string& s) {
-  const std::size_t begin = s.find_first_not_of(" \t");
-  if (begin == std::string::npos) return "";
-  const std::size_t end = s.find_last_not_of(" \t");
-  return s.substr(begin, end - begin + 1);
-}
 
 double ReadCsvNumber(const std::string& field,
                      const std::string& path,
@@ -418,30 +410,13 @@ ProfileComponent LoadProfileCsv(const std::string& path) {
 
 ProfileComponent ParseProfileCsv(const std::string& text,
                                  const std::string& path) {
-  std::istringstream in(text);
   ProfileComponent out;
   out.file = path;
-  std::string line;
-  std::size_t line_number = 0;
   std::size_t previous_line = 0;
   bool first_content = true;
-  while (std::getline(in, line)) {
-    ++line_number;
-    if (line_number == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) {
-      line.erase(0, 3);  // UTF-8 byte-order mark
-    }
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    const std::size_t hash = line.find('#');
-    if (hash != std::string::npos) line.erase(hash);
-    if (Trim(line).empty()) continue;
-    std::vector<std::string> fields;
-    std::size_t start = 0;
-    while (true) {
-      const std::size_t comma = line.find(',', start);
-      fields.push_back(Trim(line.substr(start, comma - start)));
-      if (comma == std::string::npos) break;
-      start = comma + 1;
-    }
+  for (const CsvRow& row : SplitCsvRows(text)) {
+    const std::size_t line_number = row.line;
+    const std::vector<std::string>& fields = row.fields;
     if (first_content) {
       first_content = false;
       double ignored = 0.0;

@@ -9,6 +9,7 @@
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
+#include "railid/data/band.h"
 #include "railid/identification/free_parameters.h"
 
 namespace railid {
@@ -57,8 +58,19 @@ void SimulateOptions::Validate() const {
     if (ParameterIndex(name) < 0)
       fail("truth", "\"" + name + "\" is not one of the 43 paper parameters");
   }
-  if (band_hz && !((*band_hz)[0] >= 0.0 && (*band_hz)[0] < (*band_hz)[1]))
-    fail("band_hz", "expected 0 <= f_lo < f_hi Hz");
+  if (band_hz) {
+    switch (CheckBand(*band_hz, sample_rate)) {
+      case BandFault::kNone:
+        break;
+      case BandFault::kNotOrdered:
+        fail("band_hz", "expected 0 <= f_lo < f_hi Hz");
+        break;
+      case BandFault::kAboveNyquist:
+        fail("band_hz", "expected f_hi <= " + FormatNumber(sample_rate / 2.0) +
+                            " Hz, the Nyquist frequency of the sample rate");
+        break;
+    }
+  }
   if (engine == SimulationEngine::kExact) {
     if (fe_support)
       fail("fe_support",
