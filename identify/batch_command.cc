@@ -79,9 +79,11 @@ void Finish(const Options& a,
   WithBatchFlags([&] { WriteBatch(plan, fits, summary); });
   if (!a.quiet) {
     std::fprintf(stderr,
-                 "identify batch: %s, %d converged, %.2f s; results in %s\n",
+                 "identify batch: %s, %d converged, %d not explained by "
+                 "the model (not results), %.2f s; results in %s\n",
                  Count(fits.size(), "dataset").c_str(),
                  summary.at("converged").get<int>(),
+                 summary.at("not_explained").get<int>(),
                  std::chrono::duration<double>(Clock::now() - start).count(),
                  a.out_dir.c_str());
   }

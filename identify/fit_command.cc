@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -31,7 +32,24 @@ struct Options {
   std::string plot_dir;
   bool verbose = false;
   bool quiet = false;
+  bool strict = false;
 };
+
+// The flags that rerun the fit with the registration free, when the
+// misregistration test fired.
+std::string RegistrationHint(const FitSummary& s) {
+  const RegistrationSearch& r = s.quality.registration;
+  if (!s.quality.registration_checked || !r.significant) return "";
+  std::string names;
+  for (const FreeParameter& f : s.free) names += f.name + ",";
+  if (FindFree(s.free, kProfileOffsetName) < 0)
+    names += std::string(kProfileOffsetName) + ",";
+  if (FindFree(s.free, "v") < 0 &&
+      std::abs(r.speed - s.params.v) >= 0.5 * r.speed_step)
+    names += "v,";
+  names.pop_back();
+  return "rerun with --free " + names;
+}
 
 // The fit's report on stderr: "identify fit: " before each line that is not
 // a detail line (those start with a blank).
@@ -75,7 +93,11 @@ void Run(const Options& a) {
   if (!a.plot_dir.empty()) std::filesystem::create_directories(a.plot_dir);
   const nlohmann::ordered_json result = FitSummaryToJson(s, dataset);
   WriteResult(result.dump(2) + "\n", a.out_path);
-  if (!a.quiet) PrintReport(s.BriefReport());
+  if (!a.quiet) {
+    PrintReport(s.BriefReport());
+    const std::string hint = RegistrationHint(s);
+    if (!hint.empty()) std::fprintf(stderr, "identify fit: hint: %s\n", hint.c_str());
+  }
   if (!a.plot_dir.empty()) {
     const std::string result_path = a.plot_dir + "/fit.json";
     WriteFileAtomically(result_path, result.dump(2) + "\n");
@@ -92,6 +114,11 @@ void Run(const Options& a) {
     }
     if (!a.quiet)
       std::fprintf(stderr, "identify fit: plots in %s\n", a.plot_dir.c_str());
+  }
+  if (a.strict && s.assessment.verdict == FitVerdict::kNotExplained) {
+    throw ResultRejected(
+        "fit: the model does not explain the record (verdict \"not "
+        "explained\", --strict); the result was written with that verdict");
   }
 }
 
@@ -113,6 +140,10 @@ void AddFitCommand(CLI::App& app) {
       ->type_name("DIR");
   cmd->add_flag("-v,--verbose", a->verbose, "Progress lines on stderr");
   cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
+  cmd->add_flag("--strict",
+                a->strict,
+                "Exit with code 4 when the verdict is \"not explained\" (the "
+                "result is still written)");
   cmd->callback([a]() { Run(*a); });
 }
 

@@ -2,7 +2,8 @@
 // The `identify` command line. Subcommands live in one file each
 // (<name>_command.h/.cc) and register themselves on the app; this is the only
 // place that catches exceptions and maps them to exit codes:
-//   0 success (and --help), 2 bad input or bad options, 3 internal error.
+//   0 success (and --help), 2 bad input or bad options, 3 internal error,
+//   4 a result written but not valid, under --strict (output.h).
 #include <CLI/CLI.hpp>
 #include <exception>
 #include <iostream>
@@ -13,6 +14,7 @@
 #include "frf_command.h"
 #include "import_command.h"
 #include "option_names.h"
+#include "output.h"
 #include "profile_command.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
@@ -73,6 +75,9 @@ int main(int argc, char** argv) {
     std::cerr << "identify: error: "
               << railid::WithFlags(e, kProcessFlags).what() << "\n";
     return kExitBadInput;
+  } catch (const railid::cli::ResultRejected& e) {
+    std::cerr << "identify: " << e.what() << "\n";
+    return railid::cli::kExitResultRejected;
   } catch (const railid::InternalError& e) {
     return InternalError(e.what());
   } catch (const std::exception& e) {

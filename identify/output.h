@@ -4,10 +4,23 @@
 #ifndef IDENTIFY_OUTPUT_H_
 #define IDENTIFY_OUTPUT_H_
 
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 namespace railid::cli {
+
+/// Exit code of a command that ran and wrote its result, but whose result
+/// is not valid (a fit that did not explain its record, a simulation whose
+/// contact went tensile) under --strict.
+inline constexpr int kExitResultRejected = 4;
+
+/// Thrown by a command under --strict after its result was written; main
+/// prints the message and exits with kExitResultRejected.
+class ResultRejected : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// Throws InputError before any work when `out_path` is one of `inputs`.
 void CheckOutputPath(const std::string& out_path,

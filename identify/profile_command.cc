@@ -193,11 +193,13 @@ void Run(const Options& a) {
   WriteResult(result.dump(2) + "\n", a.out_path);
   if (!a.quiet) {
     std::fprintf(stderr,
-                 "identify profile: %zu windows (%d ok, %d bad data, %d "
+                 "identify profile: %zu windows (%d ok, of which %d not "
+                 "explained; %d bad data, %d "
                  "failed, %d global fallbacks) in %.2f s on %d thread%s, "
                  "%.3g windows/s; %.6g m dropped at the end\n",
                  s.windows.size(),
                  s.ok,
+                 s.not_explained,
                  s.bad_data,
                  s.failed,
                  s.fallbacks,

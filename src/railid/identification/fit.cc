@@ -3,6 +3,7 @@
 
 #include <ceres/problem.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -11,6 +12,8 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/core/format.h"
+#include "railid/coupled/static_solution.h"
 #include "railid/data/band.h"
 #include "railid/identification/fit_stages.h"
 
@@ -67,6 +70,7 @@ void FitOptions::Validate() const {
     throw InputError(
         "", "global_evaluations", "expected 1..1e6 evaluations");
   }
+  verdict.Validate();
   const double spacing = model_check.sleeper_spacing;
   if (!(spacing >= 0.0) || !std::isfinite(spacing)) {
     throw InputError("",
@@ -202,17 +206,43 @@ void AssessQuality(const Dataset& dataset,
   }
 }
 
+// A record in kN (every wheel's mean ~1e-3 of its static load) is refused
+// before any fitting: fitted, it would end at the bounds with a confident
+// look (the verdict's static-load check catches the other mismatches).
+void RefuseKiloNewtons(const Dataset& dataset) {
+  const StaticSolution<double> statics = SolveStaticDirect(dataset.params);
+  std::array<double, 4> mean{};
+  for (int i = 0; i < 4; ++i) {
+    const std::vector<double>& f = dataset.record.contact_force[i];
+    for (double x : f) mean[i] += x;
+    mean[i] /= static_cast<double>(f.size());
+    const double ratio = mean[i] / statics.contact_force[i];
+    if (!(ratio > 0.5e-3 && ratio < 2e-3)) return;
+  }
+  throw InputError(
+      dataset.file,
+      "/record/contact_force",
+      "the mean force of wheel 1 is " + FormatNumber(mean[0]) +
+          " N, about 1/1000 of its static wheel load " +
+          FormatNumber(statics.contact_force[0]) +
+          " N (and so for every wheel): the record looks to be in kN; "
+          "railid-dataset/1 records are in N (multiply by 1000)");
+}
+
 }  // namespace
 
 std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
                                           const FitOptions& options) {
-  return ResolveFitSetup(dataset, options).free;
+  std::vector<FreeParameter> free = ResolveFitSetup(dataset, options).free;
+  RefuseKiloNewtons(dataset);
+  return free;
 }
 
 FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FitSummary out;
   const FitSetup setup = ResolveFitSetup(dataset, options);
+  RefuseKiloNewtons(dataset);
   out.seed = options.seed;
   out.free = setup.free;
   const int n = static_cast<int>(out.free.size());
@@ -228,11 +258,12 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
   Parameters<double> initial = dataset.params;
   std::vector<double> u(n);
   for (int m = 0; m < n; ++m) {
-    out.initial.push_back(ParameterByIndex(initial, out.free[m].index));
+    out.initial.push_back(out.free[m].ValueIn(initial));
     u[m] = out.free[m].Normalised(out.initial[m]);
   }
   out.method = ChooseMethod(dataset, setup, options);
-  int evaluations = 0;
+  fit_internal::RunRegistrationSearch(residual, options, &u, &out.registration);
+  int evaluations = out.registration.search.speeds;
   if (out.method == FitMethod::kGlobal) {
     fit_internal::RunGlobalSearch(residual, out.free, options, &u, &out.global);
     evaluations += out.global.evaluations;
@@ -246,6 +277,30 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
       options.identifiable_relative_error, out.estimate);
   out.evaluations = evaluations;
   AssessQuality(dataset, residual, u, options, &out);
+  if (residual.speed_index() < 0 || residual.offset_index() < 0) {
+    out.quality.registration = fit_internal::CheckRegistration(
+        residual, u, out.uncertainty.sigma);
+    out.quality.registration_checked = true;
+    const std::string why =
+        DescribeMisregistration(out.quality.registration, out.params.v);
+    if (!why.empty()) out.notes.push_back("registration: " + why);
+  }
+  out.assessment =
+      AssessFit(out, dataset, residual.transient(), options.verdict);
+  if (out.assessment.verdict == FitVerdict::kExact) {
+    // The tests compare the residual with its own level, which is then the
+    // engine's round-off and the record's storage precision, not noise.
+    out.notes.erase(std::remove_if(out.notes.begin(),
+                                   out.notes.end(),
+                                   [](const std::string& note) {
+                                     return note.rfind("model check: ", 0) ==
+                                            0;
+                                   }),
+                    out.notes.end());
+    out.notes.push_back(
+        "model check: not applicable: the model reproduces the record to its "
+        "storage precision (a noise-free record)");
+  }
   out.time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start)
           .count();
@@ -286,10 +341,25 @@ std::string FitSummary::BriefReport() const {
                   uncertainty.ci95[m][1]);
     out += line + why + "\n";
   }
-  out += std::string("model check: ") + ToString(quality.model_check.verdict) +
+  if (assessment.verdict == FitVerdict::kExact) {
+    out += "model check: not applicable: the model reproduces the record to "
+           "its storage precision (a noise-free record)\n";
+  } else {
+    out += std::string("model check: ") +
+           ToString(quality.model_check.verdict) + "\n";
+    for (const std::string& note : quality.model_check.notes)
+      out += "  " + note + "\n";
+  }
+  out += std::string("verdict: ") + ToString(assessment.verdict) +
+         (assessment.verdict == FitVerdict::kNotExplained
+              ? ": the model does not explain this record; the estimates are "
+                "not a result"
+              : "") +
          "\n";
-  for (const std::string& note : quality.model_check.notes)
-    out += "  " + note + "\n";
+  for (const std::string& problem : assessment.problems)
+    out += "  problem: " + problem + "\n";
+  for (const std::string& cause : assessment.causes)
+    out += "  likely cause: " + cause + "\n";
   return out;
 }
 

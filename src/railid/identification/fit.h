@@ -15,8 +15,10 @@
 #include <utility>
 #include <vector>
 
+#include "railid/identification/fit_verdict.h"
 #include "railid/identification/free_parameters.h"
 #include "railid/identification/record_residual.h"
+#include "railid/identification/registration.h"
 #include "railid/identification/residual_diagnostics.h"
 #include "railid/data/dataset.h"
 
@@ -52,6 +54,8 @@ struct FitOptions {
   ResidualOptions residual;  ///< node grid and oversampling of the model
   /// Tests of the residual at the estimate for model mismatch.
   ResidualDiagnosticsOptions model_check;
+  /// Limits of the verdict (explained or not).
+  FitVerdictOptions verdict;
   /// Called with one line per iteration / global stage (may be empty).
   std::function<void(const std::string&)> progress;
 
@@ -88,6 +92,13 @@ struct GlobalStage {
   double cost = 0.0;         ///< its band-power cost [N^2]
 };
 
+/// The coarse registration search before the other stages, when v or
+/// dx_irregularity is free (registration.h).
+struct RegistrationStage {
+  bool ran = false;            ///< false: neither is free
+  RegistrationSearch search;   ///< its best point starts the fit
+};
+
 /// The Ceres stages (band power, record, robust record).
 struct LocalStage {
   FitTermination termination;        ///< of the last stage
@@ -113,6 +124,11 @@ struct FitQuality {
   std::array<double, 4> nrmse_time{};  ///< rms(F - F_model) / rms(F - mean)
   /// Whiteness, sleeper-line and wheel-correlation tests of the residual.
   ResidualDiagnostics model_check;
+  /// Misregistration test at the estimate (not run when v and
+  /// dx_irregularity are both free): a shift of the profile or another
+  /// speed that explains the record significantly better.
+  bool registration_checked = false;
+  RegistrationSearch registration;
   /// Modelled total forces at the estimate, full band [N] (for plots).
   std::array<std::vector<double>, 4> model_record;
 };
@@ -123,10 +139,13 @@ struct FitSummary {
   std::vector<double> estimate;  ///< paper values at the optimum [unit]
   FitMethod method = FitMethod::kLocal;
   uint64_t seed = 1;  ///< FitOptions::seed (recorded in the result)
+  RegistrationStage registration;  ///< coarse search of v, dx_irregularity
   GlobalStage global;       ///< the NLopt search (global method only)
   LocalStage local;         ///< the Ceres stages
   Uncertainty uncertainty;  ///< errors, intervals, identifiability
   FitQuality quality;       ///< nrmse, model check, modelled record
+  /// Whether the model explained the record, and if not, why.
+  FitAssessment assessment;
   int num_residuals = 0;           ///< record residuals m
   int evaluations = 0;             ///< residual evaluations (all stages)
   std::array<double, 2> band_hz{};  ///< residual band [Hz]
@@ -137,14 +156,16 @@ struct FitSummary {
   Parameters<double> params;  ///< the dataset's, estimates substituted
 
   /// The human summary `identify fit` prints: method, effort, noise, nrmse,
-  /// one line per estimate, the model check and its notes, each
+  /// one line per estimate, the model check and its notes, the verdict with
+  /// its problems and likely causes, each
   /// '\n'-terminated; detail lines start with a blank, the others are the
   /// ones a caller may prefix with its name.
   std::string BriefReport() const;
 };
 
-/// Checks the free names, bounds and band of a fit of `dataset` without
-/// evaluating the model (the InputErrors Fit would raise for them) and
+/// Checks the free names, bounds and band of a fit of `dataset`, and that
+/// its record is not in kN, without evaluating the model (the InputErrors
+/// Fit would raise for them) and
 /// returns the free set as Fit resolves it.
 std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
                                           const FitOptions& options);

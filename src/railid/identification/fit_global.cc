@@ -12,6 +12,8 @@ namespace {
 
 struct GlobalData {
   const RecordResidual* residual;
+  std::vector<int> dims;  // searched entries of u (not v, dx_irregularity)
+  std::vector<double> x;  // the full u
   std::vector<double> e;
   std::vector<double> best;
   double best_cost = std::numeric_limits<double>::infinity();
@@ -23,15 +25,16 @@ double GlobalObjective(unsigned n, const double* x, double* grad, void* data) {
   (void)grad;  // derivative-free algorithms only
   auto* g = static_cast<GlobalData*>(data);
   ++g->evaluations;
+  for (unsigned q = 0; q < n; ++q) g->x[g->dims[q]] = x[q];
   double cost = 1e300;
   if (g->residual->Evaluate(
-          x, g->e.data(), nullptr, ResidualKind::kBandPower)) {
+          g->x.data(), g->e.data(), nullptr, ResidualKind::kBandPower)) {
     cost = 0.0;
     for (double r : g->e) cost += 0.5 * r * r;
   }
   if (cost < g->best_cost) {
     g->best_cost = cost;
-    g->best.assign(x, x + n);
+    g->best = g->x;
     if (g->options->progress) {
       char line[120];
       std::snprintf(line,
@@ -66,9 +69,15 @@ void RunGlobalSearch(const RecordResidual& residual,
                      const FitOptions& options,
                      std::vector<double>* u,
                      GlobalStage* global) {
-  const int n = static_cast<int>(free.size());
   GlobalData data;
   data.residual = &residual;
+  for (int m = 0; m < static_cast<int>(free.size()); ++m) {
+    if (m != residual.speed_index() && m != residual.offset_index())
+      data.dims.push_back(m);
+  }
+  data.x = *u;
+  const int n = static_cast<int>(data.dims.size());
+  if (n == 0) return;
   data.e.resize(residual.num_residuals(ResidualKind::kBandPower));
   data.options = &options;
   data.best = *u;
@@ -82,7 +91,8 @@ void RunGlobalSearch(const RecordResidual& residual,
   if (options.algorithm == GlobalAlgorithm::kMlslLds)
     opt.set_local_optimizer(local);
   nlopt::srand(options.seed);
-  std::vector<double> x = *u;
+  std::vector<double> x;
+  for (int m : data.dims) x.push_back((*u)[m]);
   double f = 0.0;
   try {
     opt.optimize(x, f);
@@ -94,7 +104,8 @@ void RunGlobalSearch(const RecordResidual& residual,
   global->algorithm = options.algorithm;
   global->evaluations = data.evaluations;
   global->cost = data.best_cost;
-  for (int m = 0; m < n; ++m) global->best.push_back(free[m].Value((*u)[m]));
+  for (std::size_t m = 0; m < free.size(); ++m)
+    global->best.push_back(free[m].Value((*u)[m]));
 }
 
 }  // namespace railid::fit_internal

@@ -116,6 +116,18 @@ std::unique_ptr<ceres::Problem> StageProblem(
         u->data(), m, free[m].log_scale ? -kBoxMargin : 0.0);
     problem->SetParameterUpperBound(u->data(), m, 1.0 + kBoxMargin);
   }
+  // The band power hardly depends on the registration (no phases): it
+  // stays where the registration search put it until the record stage.
+  std::vector<int> registration;
+  for (int m : {residual.speed_index(), residual.offset_index()})
+    if (m >= 0) registration.push_back(m);
+  if (stage.kind == ResidualKind::kBandPower && !registration.empty()) {
+    if (static_cast<int>(registration.size()) == residual.num_parameters())
+      return nullptr;
+    problem->SetManifold(
+        u->data(),
+        new ceres::SubsetManifold(residual.num_parameters(), registration));
+  }
   return problem;
 }
 
@@ -180,6 +192,7 @@ std::unique_ptr<ceres::Problem> RunLocalStages(
   for (std::size_t k = 0; k < stages.size(); ++k) {
     problem.reset();  // one problem on u at a time
     problem = StageProblem(residual, free, stages[k], *sigma, u, evaluations);
+    if (problem == nullptr) continue;  // nothing for this stage to move
     ceres::Solver::Options solver = StageSolver(options, stages[k], k == 0);
     Progress progress(options, &local->cost_history);
     solver.callbacks.push_back(&progress);

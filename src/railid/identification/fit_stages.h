@@ -17,8 +17,24 @@ class Problem;
 
 namespace railid::fit_internal {
 
+/// The registration search over the bounds of the free v and
+/// dx_irregularity from `u` (RecordResidual::speed_index, offset_index);
+/// their entries of `u` become its best point.
+void RunRegistrationSearch(const RecordResidual& residual,
+                           const FitOptions& options,
+                           std::vector<double>* u,
+                           RegistrationStage* stage);
+
+/// The misregistration test at the estimate `u` with noise level `sigma`
+/// over the default ranges (kSpeedRange, kProfileOffsetRange) around it.
+RegistrationSearch CheckRegistration(const RecordResidual& residual,
+                                     const std::vector<double>& u,
+                                     double sigma);
+
 /// NLopt on the band-power residual over the box [0, 1]^n from `u`; `u`
-/// becomes the best point seen (budget and round-off stops keep it).
+/// becomes the best point seen (budget and round-off stops keep it). The
+/// free v and dx_irregularity stay where the registration search put them
+/// (the band power hardly depends on them).
 void RunGlobalSearch(const RecordResidual& residual,
                      const std::vector<FreeParameter>& free,
                      const FitOptions& options,

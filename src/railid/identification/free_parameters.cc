@@ -15,6 +15,34 @@ bool IsGeometry(const std::string& name) {
   return name.size() == 2 && name[0] == 'l' && name[1] >= '1' && name[1] <= '6';
 }
 
+// The offset: linear in u, bounds around 0 (given or +- the default range).
+template <typename Fail>
+FreeParameter MakeProfileOffset(
+    const std::vector<std::pair<std::string, std::array<double, 2>>>& bounds,
+    const Fail& fail) {
+  FreeParameter f;
+  f.name = kProfileOffsetName;
+  f.index = kProfileOffsetIndex;
+  f.unit = "m";
+  f.lower = -kProfileOffsetRange;
+  f.upper = kProfileOffsetRange;
+  for (const auto& [bound_name, given] : bounds) {
+    if (bound_name == f.name) {
+      f.lower = given[0];
+      f.upper = given[1];
+    }
+  }
+  if (!(f.lower <= 0.0 && 0.0 <= f.upper && f.lower < f.upper) ||
+      !std::isfinite(f.lower) || !std::isfinite(f.upper)) {
+    fail("bounds [" + FormatNumber(f.lower) + ", " + FormatNumber(f.upper) +
+         "] m of \"" + f.name +
+         "\": expected finite lower < upper around the record's own "
+         "registration, lower <= 0 <= upper");
+  }
+  f.log_scale = false;
+  return f;
+}
+
 }  // namespace
 
 double FreeParameter::Normalised(double value) const {
@@ -25,6 +53,24 @@ double FreeParameter::Normalised(double value) const {
 
 double FreeParameter::Slope(double u) const {
   return log_scale ? Value(u) * std::log(upper / lower) : upper - lower;
+}
+
+double FreeParameter::ValueIn(const Parameters<double>& p) const {
+  if (index < 0) return 0.0;
+  Parameters<double> copy = p;
+  return ParameterByIndex(copy, index);
+}
+
+int FindFree(const std::vector<FreeParameter>& free, const std::string& name) {
+  for (std::size_t m = 0; m < free.size(); ++m)
+    if (free[m].name == name) return static_cast<int>(m);
+  return -1;
+}
+
+double ProfileOffsetAt(const std::vector<FreeParameter>& free,
+                       const double* u) {
+  const int m = FindFree(free, kProfileOffsetName);
+  return m < 0 ? 0.0 : free[m].Value(u[m]);
 }
 
 const std::vector<std::string>& DefaultFreeParameters() {
@@ -38,7 +84,12 @@ std::optional<std::array<double, 2>> DefaultBounds(const std::string& name,
   if (name == "k") return std::array<double, 2>{1e2, 1e7};
   if (name == "sH") return std::array<double, 2>{1e8, 1e11};
   if (name == "kH") return std::array<double, 2>{0.0, 1e6};
-  if (name == "v" || !(value > 0.0)) return std::nullopt;
+  if (name == kProfileOffsetName)
+    return std::array<double, 2>{-kProfileOffsetRange, kProfileOffsetRange};
+  if (name == "v" && value > 0.0)
+    return std::array<double, 2>{value * (1.0 - kSpeedRange),
+                                 value * (1.0 + kSpeedRange)};
+  if (!(value > 0.0)) return std::nullopt;
   return std::array<double, 2>{value / 10.0, value * 10.0};
 }
 
@@ -61,17 +112,23 @@ std::vector<FreeParameter> MakeFreeParameters(
   for (const std::string& name : names) {
     FreeParameter f;
     f.name = name;
+    for (const FreeParameter& other : out) {
+      if (other.name == name) fail("\"" + name + "\" is freed twice");
+    }
+    if (name == kProfileOffsetName) {
+      out.push_back(MakeProfileOffset(bounds, fail));
+      continue;
+    }
     f.index = ParameterIndex(name);
     if (f.index < 0) {
       std::vector<std::string> all;
       for (const ParameterInfo& info : ParameterTable())
         all.push_back(info.name);
+      all.push_back(kProfileOffsetName);
       const std::string hint = ClosestName(name, all);
-      fail("\"" + name + "\" is not one of the 43 paper parameters" +
+      fail("\"" + name + "\" is not one of the 43 paper parameters nor " +
+           kProfileOffsetName +
            (hint.empty() ? std::string() : " (did you mean " + hint + "?)"));
-    }
-    for (const FreeParameter& other : out) {
-      if (other.name == name) fail("\"" + name + "\" is freed twice");
     }
     if (IsGeometry(name)) {
       fail("\"" + name +

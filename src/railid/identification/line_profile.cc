@@ -151,6 +151,8 @@ void Fill(const FitSummary& s, WindowResult* r) {
   r->identifiable = s.uncertainty.identifiable;
   r->nrmse = s.quality.nrmse_time;
   r->model_check = s.quality.model_check.verdict;
+  r->verdict = s.assessment.verdict;
+  r->problems = s.assessment.problems;
   r->termination = s.local.termination;
   r->iterations = s.local.iterations;
   r->method = s.method;
@@ -415,6 +417,7 @@ std::vector<WindowResult> FitChain(
         // slightly outside them; a start outside is an input error).
         start = kept.params;
         for (const FreeParameter& f : kept.free) {
+          if (f.index < 0) continue;  // the offset is per window
           double& value = ParameterByIndex(start, f.index);
           value = std::clamp(value, f.lower, f.upper);
         }
@@ -472,6 +475,9 @@ LineProfileSummary FitLineProfile(
   for (std::vector<WindowResult>& chain : by_chain) {
     for (WindowResult& r : chain) {
       if (r.status == WindowStatus::kOk) ++out.ok;
+      if (r.status == WindowStatus::kOk &&
+          r.verdict == FitVerdict::kNotExplained)
+        ++out.not_explained;
       if (r.status == WindowStatus::kBadData) ++out.bad_data;
       if (r.status == WindowStatus::kFailed) ++out.failed;
       if (r.fallback.ran) ++out.fallbacks;

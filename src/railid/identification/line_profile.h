@@ -112,6 +112,9 @@ struct WindowResult {
   std::vector<bool> identifiable;
   std::array<double, 4> nrmse{};
   ModelVerdict model_check = ModelVerdict::kNotTested;  ///< residual tests
+  /// Whether the fit explained the window (fit_verdict.h) and if not why.
+  FitVerdict verdict = FitVerdict::kNotExplained;
+  std::vector<std::string> problems;
   FitTermination termination;
   int iterations = 0;
   FitMethod method = FitMethod::kLocal;  ///< of the kept fit
@@ -162,6 +165,8 @@ struct LineProfileSummary {
   ProfilePlan plan;
   std::vector<WindowResult> windows;  ///< in window order
   int ok = 0, bad_data = 0, failed = 0, fallbacks = 0;
+  /// Windows fitted (ok) whose verdict is "not explained": not results.
+  int not_explained = 0;
   double time_s = 0.0;
   int threads = 1;
 };

@@ -21,6 +21,7 @@ constexpr int kStencil = 6;  // Lagrange points per interpolation
 // Parameters that leave the vehicle's matrices unchanged (v is in no group:
 // it also sets the air drag).
 bool IsTrackOrContactParameter(const FreeParameter& f) {
+  if (f.index == kProfileOffsetIndex) return true;  // moves only the inputs
   const std::string group = ParameterTable()[f.index].group;
   return group == "track" || group == "contact";
 }
@@ -56,6 +57,8 @@ RecordResidual::RecordResidual(const Dataset& dataset,
   RAILID_CHECK(
       !free_.empty() && static_cast<int>(free_.size()) <= kMaxFreeParameters,
       "free parameters: " << free_.size());
+  speed_ = FindFree(free_, "v");
+  offset_ = FindFree(free_, kProfileOffsetName);
   const Parameters<double>& p = dataset_.params;
   if (!(p.v > 0.0)) {
     throw InputError(dataset_.file,
@@ -87,6 +90,7 @@ RecordResidual::RecordResidual(const Dataset& dataset,
       (record.x0 + reference_->L[3] - profile.x_start) / p.v;
   lead_in_ = std::min(available * (1.0 - 1e-12), 2.0 * required.seconds);
   lead_in_ = std::max(lead_in_, 0.0);
+  transient_ = std::exp(-required.decay_rate * lead_in_);
   if (lead_in_ < required.seconds) {
     std::ostringstream note;
     note.precision(3);
@@ -224,18 +228,98 @@ bool RecordResidual::NodeValues(const Parameters<double>& p,
 }
 
 void RecordResidual::Synthesize(
-    const std::vector<Eigen::Matrix4cd>& node_H,
+    std::initializer_list<Term> terms,
     SynthesisWorkspace* workspace,
     std::array<std::vector<double>, 4>* dynamic) const {
-  window_->Apply(
-      [&](std::size_t k, Eigen::Matrix4cd* H) {
+  Eigen::Matrix4cd H;
+  window_->ApplySpectrum(
+      [&](std::size_t k, Eigen::Vector4cd* F) {
         const int s = stencil_[k];
         const std::array<double, kStencil>& w = weights_[k];
-        *H = w[0] * node_H[s];
-        for (int a = 1; a < kStencil; ++a) *H += w[a] * node_H[s + a];
+        F->setZero();
+        for (const Term& term : terms) {
+          const std::vector<Eigen::Matrix4cd>& node_H = *term.node_H;
+          H = w[0] * node_H[s];
+          for (int a = 1; a < kStencil; ++a) H += w[a] * node_H[s + a];
+          for (int i = 0; i < 4; ++i)
+            for (int j = 0; j < 4; ++j) (*F)(i) += H(i, j) * (*term.inputs)[j][k];
+        }
       },
       dynamic,
       workspace);
+}
+
+const WheelSpectra& RecordResidual::InputsAt(
+    const double* u,
+    WheelSpectra* inputs,
+    WheelSpectra* d_speed,
+    WheelSpectra* d_offset,
+    SynthesisWorkspace* workspace) const {
+  if (speed_ < 0 && offset_ < 0) return window_->inputs();
+  const double v = speed_ < 0 ? dataset_.params.v : free_[speed_].Value(u[speed_]);
+  const double dx = ProfileOffsetAt(free_, u);
+  const SampledProfile& profile = *dataset_.irregularity;
+  const double x0 = dataset_.record.x0;
+  const std::array<double, 4>& L = reference_->L;
+  // r_j(t) = r(x0 + v t + L_j - dx), held at the profile's ends (the
+  // coverage check keeps the record itself inside it at the initial values).
+  const auto position = [&](int j, double t) {
+    return std::clamp(x0 + v * t + L[j] - dx, profile.x_start, profile.x_end());
+  };
+  window_->TransformInputs(
+      [&](int j, double t) { return EvaluateProfile(profile, position(j, t)); },
+      inputs,
+      workspace);
+  // d r_j / d v = t r'(x), d r_j / d dx = -r'(x) (ProfileSlope is 0 where
+  // the position is held), times dp/du of the normalised unknown.
+  if (d_speed != nullptr && speed_ >= 0) {
+    const double slope = free_[speed_].Slope(u[speed_]);
+    window_->TransformInputs(
+        [&](int j, double t) {
+          return slope * t * ProfileSlope(profile, position(j, t));
+        },
+        d_speed,
+        workspace);
+  }
+  if (d_offset != nullptr && offset_ >= 0) {
+    const double slope = free_[offset_].Slope(u[offset_]);
+    window_->TransformInputs(
+        [&](int j, double t) {
+          return -slope * ProfileSlope(profile, position(j, t));
+        },
+        d_offset,
+        workspace);
+  }
+  return *inputs;
+}
+
+bool RecordResidual::ModelComponentsFor(const Parameters<double>& p,
+                                        double input_speed,
+                                        double offset,
+                                        std::vector<double>* components) const {
+  std::vector<Eigen::Matrix4cd> node_H;
+  if (!NodeValues(p, &node_H)) return false;
+  const SampledProfile& profile = *dataset_.irregularity;
+  const double x0 = dataset_.record.x0;
+  const std::array<double, 4>& L = reference_->L;
+  std::unique_ptr<SynthesisWorkspace> workspace = Acquire();
+  WheelSpectra inputs;
+  window_->TransformInputs(
+      [&](int j, double t) {
+        return EvaluateProfile(
+            profile,
+            std::clamp(x0 + input_speed * t + L[j] - offset,
+                       profile.x_start,
+                       profile.x_end()));
+      },
+      &inputs,
+      workspace.get());
+  std::array<std::vector<double>, 4> dynamic;
+  Synthesize({{&node_H, &inputs}}, workspace.get(), &dynamic);
+  components->resize(num_residuals_);
+  BandComponents(dynamic, workspace.get(), components->data());
+  Release(std::move(workspace));
+  return true;
 }
 
 void RecordResidual::BandComponents(
@@ -361,7 +445,10 @@ std::array<std::vector<double>, 4> RecordResidual::ModelRecord(
   RAILID_CHECK(NodeValues(p, &value), "track roots not valid on the nodes");
   std::array<std::vector<double>, 4> forces;
   SynthesisWorkspace workspace;
-  Synthesize(value, &workspace, &forces);
+  WheelSpectra moved;
+  const WheelSpectra& inputs =
+      InputsAt(u, &moved, nullptr, nullptr, &workspace);
+  Synthesize({{&value, &inputs}}, &workspace, &forces);
   const StaticSolution<double> statics = SolveStaticDirect(p);
   for (int i = 0; i < 4; ++i)
     for (double& x : forces[i]) x += statics.contact_force[i];

@@ -19,6 +19,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <complex>
+#include <initializer_list>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -76,6 +77,9 @@ class RecordResidual {
   /// Band actually used [Hz] and the number of record bins in it.
   std::array<double, 2> band_hz() const { return band_; }
   double lead_in() const { return lead_in_; }  ///< [s]
+  /// Relative size of the start-up transient the lead-in leaves at the
+  /// initial parameters, exp(-decay_rate lead_in) [-].
+  double transient() const { return transient_; }
   int nodes() const { return static_cast<int>(nodes_.size()); }
 
   /// Residuals at u (size num_residuals()) and, if `jacobian` is not null,
@@ -93,6 +97,24 @@ class RecordResidual {
   const Dataset& dataset() const { return dataset_; }
   /// Remarks for the user (a lead-in shorter than needed).
   const std::vector<std::string>& notes() const { return notes_; }
+  /// Positions of free v and dx_irregularity in free(), -1 if not free:
+  /// they move the wheel inputs, which are then resampled per evaluation.
+  int speed_index() const { return speed_; }
+  int offset_index() const { return offset_; }
+  /// The measured record's band components (as the residual's) [N].
+  const std::vector<double>& measured_components() const {
+    return measured_components_;
+  }
+  /// Record-DFT bins of the band, in component order.
+  const std::vector<int>& band_bins() const { return band_bins_; }
+  /// The model's band components for the parameters p with the wheel inputs
+  /// sampled at speed `input_speed` and offset `offset` (the registration
+  /// search: any speed and offset, whether free or not); false where the
+  /// model is not defined.
+  bool ModelComponentsFor(const Parameters<double>& p,
+                          double input_speed,
+                          double offset,
+                          std::vector<double>* components) const;
 
  private:
   // Model record components (as residual components, see BandComponents)
@@ -108,10 +130,24 @@ class RecordResidual {
   void BandComponents(const std::array<std::vector<double>, 4>& dynamic,
                       SynthesisWorkspace* workspace,
                       double* out) const;
-  // The dynamic record for node values `node_H` (interpolated to the bins).
-  void Synthesize(const std::vector<Eigen::Matrix4cd>& node_H,
+  // One term of a synthesis: H interpolated from `node_H` times `inputs`.
+  struct Term {
+    const std::vector<Eigen::Matrix4cd>* node_H;
+    const WheelSpectra* inputs;
+  };
+  // The dynamic record sum over the terms of H_t R_t.
+  void Synthesize(std::initializer_list<Term> terms,
                   SynthesisWorkspace* workspace,
                   std::array<std::vector<double>, 4>* dynamic) const;
+  // The wheel inputs at the speed and offset of u and, if `d_speed` /
+  // `d_offset` are not null, their derivatives with respect to u of the
+  // speed / offset (only when those are free). The window's own inputs when
+  // neither is free.
+  const WheelSpectra& InputsAt(const double* u,
+                               WheelSpectra* inputs,
+                               WheelSpectra* d_speed,
+                               WheelSpectra* d_offset,
+                               SynthesisWorkspace* workspace) const;
   // H at the nodes by the fast evaluator (values only).
   bool NodeValues(const Parameters<double>& p,
                   std::vector<Eigen::Matrix4cd>* node_H) const;
@@ -125,7 +161,10 @@ class RecordResidual {
   ResidualOptions options_;
   std::unique_ptr<CoupledModel> reference_;
   std::unique_ptr<RecordWindow> window_;
+  int speed_ = -1;   // free index of v, -1: not free
+  int offset_ = -1;  // free index of dx_irregularity, -1: not free
   double lead_in_ = 0.0;
+  double transient_ = 0.0;
   std::array<double, 2> band_;
   std::vector<double> nodes_;  // [Hz]
   // When no free parameter acts on the vehicle: its wheelset dynamic

@@ -50,13 +50,25 @@ bool RecordResidual::ModelComponents(
     }
   }
   std::unique_ptr<SynthesisWorkspace> workspace = Acquire();
+  WheelSpectra moved, d_speed, d_offset;
+  const WheelSpectra& inputs =
+      InputsAt(u, &moved, N > 0 ? &d_speed : nullptr,
+               N > 0 ? &d_offset : nullptr, workspace.get());
   std::array<std::vector<double>, 4> dynamic;
-  Synthesize(value, workspace.get(), &dynamic);
+  Synthesize({{&value, &inputs}}, workspace.get(), &dynamic);
   value_components->resize(num_residuals_);
   BandComponents(dynamic, workspace.get(), value_components->data());
   lane_components->resize(static_cast<std::size_t>(N) * num_residuals_);
   for (int m = 0; m < N; ++m) {
-    Synthesize(lanes[m], workspace.get(), &dynamic);
+    // d(H R) = dH R + H dR: the speed moves both, the offset only R.
+    if (m == speed_) {
+      Synthesize({{&lanes[m], &inputs}, {&value, &d_speed}},
+                 workspace.get(), &dynamic);
+    } else if (m == offset_) {
+      Synthesize({{&value, &d_offset}}, workspace.get(), &dynamic);
+    } else {
+      Synthesize({{&lanes[m], &inputs}}, workspace.get(), &dynamic);
+    }
     BandComponents(
         dynamic, workspace.get(), lane_components->data() + m * num_residuals_);
   }

@@ -61,13 +61,18 @@ nlohmann::ordered_json BatchSummaryToJson(const BatchPlan& plan,
       fits.size() == plan.entries.size(),
       fits.size() << " results for " << plan.entries.size() << " datasets");
   json datasets = json::array();
-  int converged = 0;
+  int converged = 0, not_explained = 0;
   for (std::size_t k = 0; k < fits.size(); ++k) {
     const nlohmann::json fit =
         ParseJsonText(fits[k], BatchOutputPath(plan, plan.entries[k].output));
     const std::string termination = fit.at("termination").get<std::string>();
     const BatchStatus status = BatchStatusOfTermination(termination);
     if (status == BatchStatus::kConverged) ++converged;
+    const std::string verdict =
+        fit.contains("verdict")
+            ? fit.at("verdict").at("verdict").get<std::string>()
+            : std::string(ToString(FitVerdict::kNotExplained));
+    if (verdict == ToString(FitVerdict::kNotExplained)) ++not_explained;
     datasets.push_back(
         {{"dataset", plan.entries[k].dataset},
          {"line", plan.entries[k].line},
@@ -77,6 +82,7 @@ nlohmann::ordered_json BatchSummaryToJson(const BatchPlan& plan,
          {"method", fit.at("method").get<std::string>()},
          {"model_check",
           fit.at("model_check").at("verdict").get<std::string>()},
+         {"verdict", verdict},
          {"seed", seed}});
   }
   json out;
@@ -84,6 +90,7 @@ nlohmann::ordered_json BatchSummaryToJson(const BatchPlan& plan,
   out["list"] = plan.list_file;
   out["count"] = fits.size();
   out["converged"] = converged;
+  out["not_explained"] = not_explained;
   out["datasets"] = datasets;
   return out;
 }

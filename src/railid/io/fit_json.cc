@@ -137,6 +137,24 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
                         {"band_hz", json::array({s.band_hz[0], s.band_hz[1]})},
                         {"lead_in_s", s.lead_in}};
   out["model_check"] = ModelCheckToJson(s.quality.model_check);
+  if (s.registration.ran) {
+    const RegistrationSearch& r = s.registration.search;
+    out["registration_search"] = {{"speeds", r.speeds},
+                                  {"lags", r.lags},
+                                  {"speed", r.speed},
+                                  {"dx_irregularity", r.offset_m},
+                                  {"correlation", r.correlation}};
+  }
+  if (s.quality.registration_checked) {
+    const RegistrationSearch& r = s.quality.registration;
+    out["registration_check"] = {{"misregistered", r.significant},
+                                 {"best_speed", r.speed},
+                                 {"best_dx_irregularity", r.offset_m},
+                                 {"rss_drop", r.improvement}};
+  }
+  out["verdict"] = {{"verdict", ToString(s.assessment.verdict)},
+                    {"problems", s.assessment.problems},
+                    {"causes", s.assessment.causes}};
   out["cost_history"] = s.local.cost_history;
   out["params"] = ParametersToJson(s.params);
   return out;

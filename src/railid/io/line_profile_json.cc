@@ -53,6 +53,8 @@ json WindowResultToJson(const WindowResult& r) {
                         {"termination", r.termination.ToString()},
                         {"iterations", r.iterations},
                         {"cost", Number(r.cost)}};
+  out["verdict"] = ToString(r.verdict);
+  if (!r.problems.empty()) out["problems"] = r.problems;
   out["method"] = ToString(r.method);
   if (r.fallback.ran) {
     out["fallback"] = ToString(FitMethod::kGlobal);
@@ -98,6 +100,7 @@ json LineProfileToJson(const LineProfileSummary& s,
   out["windows"] = std::move(windows);
   out["summary"] = {{"windows", s.windows.size()},
                     {"ok", s.ok},
+                    {"not_explained", s.not_explained},
                     {"bad_data", s.bad_data},
                     {"failed", s.failed},
                     {"fallback", s.fallbacks}};
@@ -122,7 +125,7 @@ json LineProfileFromChainTexts(const ProfilePlan& plan,
   empty.plan = plan;
   json out = LineProfileToJson(empty, options, dataset);
   json windows = json::array();
-  int ok = 0, bad_data = 0, failed = 0, fallbacks = 0;
+  int ok = 0, bad_data = 0, failed = 0, fallbacks = 0, not_explained = 0;
   for (const std::string& text : chains) {
     for (json& w : json::parse(text)) {
       const std::string status = w.at("status").get<std::string>();
@@ -130,6 +133,9 @@ json LineProfileFromChainTexts(const ProfilePlan& plan,
       bad_data += status == ToString(WindowStatus::kBadData);
       failed += status == ToString(WindowStatus::kFailed);
       fallbacks += w.contains("fallback");
+      not_explained += w.contains("verdict") &&
+                       w.at("verdict").get<std::string>() ==
+                           ToString(FitVerdict::kNotExplained);
       windows.push_back(std::move(w));
     }
   }
@@ -138,6 +144,7 @@ json LineProfileFromChainTexts(const ProfilePlan& plan,
                               << plan.windows.size() << " planned");
   out["summary"] = {{"windows", windows.size()},
                     {"ok", ok},
+                    {"not_explained", not_explained},
                     {"bad_data", bad_data},
                     {"failed", failed},
                     {"fallback", fallbacks}};

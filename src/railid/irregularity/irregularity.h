@@ -36,6 +36,12 @@ struct SampledProfile {
 /// report shortfalls as input errors).
 double EvaluateProfile(const SampledProfile& profile, double x);
 
+/// dr/dx of EvaluateProfile's interpolant at x [m/m]: the slope of the
+/// segment holding x (the one to the right at a grid point), 0 outside
+/// [x_start, x_end]. The exact derivative of the interpolated value wherever
+/// x is not a grid point.
+double ProfileSlope(const SampledProfile& profile, double x);
+
 /// A random profile with a PSD of spectra.h, restricted to a wavelength band.
 struct SpectrumComponent {
   IrregularitySpectrum spectrum = IrregularitySpectrum::kGermanLow;

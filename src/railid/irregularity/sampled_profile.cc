@@ -33,4 +33,13 @@ double EvaluateProfile(const SampledProfile& profile, double x) {
   return profile.values[k] + t * (profile.values[k + 1] - profile.values[k]);
 }
 
+double ProfileSlope(const SampledProfile& profile, double x) {
+  const std::size_t n = profile.values.size();
+  RAILID_CHECK(n >= 1 && profile.dx > 0.0, "empty profile");
+  const double u = (x - profile.x_start) / profile.dx;
+  if (n == 1 || !(u >= 0.0) || u >= static_cast<double>(n - 1)) return 0.0;
+  const std::size_t k = static_cast<std::size_t>(std::floor(u));
+  return (profile.values[k + 1] - profile.values[k]) / profile.dx;
+}
+
 }  // namespace railid

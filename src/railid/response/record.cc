@@ -133,29 +133,39 @@ RecordWindow::RecordWindow(const CoupledModel& model,
   first_ = n_ - record_internal - lead_out;
   taper_band_ = TaperBand(fs, p);
 
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  const std::size_t bins = n_ / 2 + 1;
-  std::vector<double> samples(n_);
   // The fast-size padding and the rounding of the lead-in and lead-out to
   // whole samples must not reach outside IrregularitySpan: there each input
   // is held at its value at -T_lead (or at the end of the lead-out).
-  const double t_first = -options.lead_in;
-  const double t_last =
-      static_cast<double>(options.samples - 1) / fs + LeadOutSeconds(fs, p);
-  for (int j = 0; j < 4; ++j) {
-    for (std::size_t k = 0; k < n_; ++k) {
-      const double t = std::clamp(
-          (static_cast<double>(k) - static_cast<double>(first_)) / fs_internal_,
-          t_first,
-          t_last);
-      samples[k] = r(x0 + v * t + model.L[j]);
-    }
-    input_[j].resize(bins);
-    fft.fwd(input_[j].data(), samples.data(), static_cast<Eigen::Index>(n_));
-  }
+  time_range_ = {-options.lead_in,
+                 static_cast<double>(options.samples - 1) / fs +
+                     LeadOutSeconds(fs, p)};
+  TransformInputs(
+      [&](int j, double t) { return r(x0 + v * t + model.L[j]); }, &input_);
+  const std::size_t bins = n_ / 2 + 1;
   active_bins_ = 0;
   while (active_bins_ < bins && taper(active_bins_) > 0.0) ++active_bins_;
+}
+
+double RecordWindow::InputTime(std::size_t k) const {
+  return std::clamp(
+      (static_cast<double>(k) - static_cast<double>(first_)) / fs_internal_,
+      time_range_[0],
+      time_range_[1]);
+}
+
+void RecordWindow::TransformInputs(
+    const std::function<double(int, double)>& sample,
+    WheelSpectra* out,
+    SynthesisWorkspace* workspace) const {
+  SynthesisWorkspace local;
+  SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
+  ws.fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  ws.samples.resize(n_);
+  for (int j = 0; j < 4; ++j) {
+    for (std::size_t k = 0; k < n_; ++k) ws.samples[k] = sample(j, InputTime(k));
+    (*out)[j].resize(n_ / 2 + 1);
+    ws.fft.fwd((*out)[j].data(), ws.samples.data(), static_cast<Eigen::Index>(n_));
+  }
 }
 
 double RecordWindow::frequency(std::size_t k) const {
@@ -168,6 +178,24 @@ double RecordWindow::taper(std::size_t k) const {
 
 void RecordWindow::Apply(
     const std::function<void(std::size_t, Eigen::Matrix4cd*)>& transfer,
+    std::array<std::vector<double>, 4>* dynamic,
+    SynthesisWorkspace* workspace) const {
+  Eigen::Matrix4cd H;
+  ApplySpectrum(
+      [&](std::size_t k, Eigen::Vector4cd* F) {
+        transfer(k, &H);
+        for (int i = 0; i < 4; ++i) {
+          std::complex<double> sum = 0.0;
+          for (int j = 0; j < 4; ++j) sum += H(i, j) * input_[j][k];
+          (*F)(i) = sum;
+        }
+      },
+      dynamic,
+      workspace);
+}
+
+void RecordWindow::ApplySpectrum(
+    const std::function<void(std::size_t, Eigen::Vector4cd*)>& forces,
     std::array<std::vector<double>, 4>* dynamic,
     SynthesisWorkspace* workspace) const {
   SynthesisWorkspace local;
@@ -190,18 +218,14 @@ void RecordWindow::Apply(
       2.0 * kPi * static_cast<double>(shift) / static_cast<double>(n_);
   std::array<std::vector<std::complex<double>>, 4>& F = ws.spectrum;
   for (auto& channel : F) channel.assign(bins, 0.0);
-  Eigen::Matrix4cd H;
+  Eigen::Vector4cd Fk;
   for (std::size_t k = 0; k < active_bins_; ++k) {
-    transfer(k, &H);
+    forces(k, &Fk);
     const std::complex<double> weight =
         scale * taper(k) *
         (shift == 0 ? std::complex<double>(1.0)
                     : std::polar(1.0, ramp * static_cast<double>(k)));
-    for (int i = 0; i < 4; ++i) {
-      std::complex<double> sum = 0.0;
-      for (int j = 0; j < 4; ++j) sum += H(i, j) * input_[j][k];
-      F[i][k] = weight * sum;
-    }
+    for (int i = 0; i < 4; ++i) F[i][k] = weight * Fk(i);
   }
   ws.samples.resize(coarse);
   for (int i = 0; i < 4; ++i) {

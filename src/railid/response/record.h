@@ -101,6 +101,9 @@ struct SynthesisWorkspace {
   std::vector<double> samples;  ///< inverse output
 };
 
+/// Half spectra of the four wheel inputs over a window, R_j[k], k <= n / 2.
+using WheelSpectra = std::array<std::vector<std::complex<double>>, 4>;
+
 /// The FFT window of a synthesis: the wheel inputs r_j(t) over lead-in,
 /// record and lead-out, transformed once, so that records for many transfer
 /// matrices H (identification) cost one inverse FFT per wheel each.
@@ -118,12 +121,29 @@ class RecordWindow {
   std::size_t active_bins() const { return active_bins_; }
   double frequency(std::size_t k) const;  ///< of bin k [Hz]
   double taper(std::size_t k) const;      ///< anti-aliasing weight of bin k
+  /// The time at which window sample k samples the inputs [s]: (k - first)
+  /// / (p f_s), held inside [-T_lead, record end + lead-out].
+  double InputTime(std::size_t k) const;
+  /// The transforms of inputs u_j given by `sample(j, InputTime(k))` (the
+  /// window's own inputs are sample(j, t) = r(x0 + v t + L_j); other
+  /// speeds, offsets and derivatives with respect to them are others).
+  void TransformInputs(const std::function<double(int, double)>& sample,
+                       WheelSpectra* out,
+                       SynthesisWorkspace* workspace = nullptr) const;
+  /// The window's own input spectra.
+  const WheelSpectra& inputs() const { return input_; }
   /// Record samples of sum_j h_ij * r_j for the transfer `transfer(k, &H)`
   /// at every active bin k (4 x 4, any linear response: H or dH/dtheta).
   /// The response is band-limited below f_s/2, so the inverse transform runs
   /// at the record rate (n/p points) whatever the input oversampling p.
   void Apply(
       const std::function<void(std::size_t, Eigen::Matrix4cd*)>& transfer,
+      std::array<std::vector<double>, 4>* dynamic,
+      SynthesisWorkspace* workspace = nullptr) const;
+  /// As Apply, for the force spectra F_i[k] = `forces(k, &F)` at every
+  /// active bin (e.g. H R + H' R' for a derivative that moves the inputs).
+  void ApplySpectrum(
+      const std::function<void(std::size_t, Eigen::Vector4cd*)>& forces,
       std::array<std::vector<double>, 4>* dynamic,
       SynthesisWorkspace* workspace = nullptr) const;
 
@@ -134,7 +154,8 @@ class RecordWindow {
   std::size_t first_ = 0;  // internal index of the first record sample
   std::size_t active_bins_ = 0;
   std::array<double, 2> taper_band_;
-  std::array<std::vector<std::complex<double>>, 4> input_;  // R_j[k]
+  std::array<double, 2> time_range_;  // [t_first, t_last] of the inputs [s]
+  WheelSpectra input_;                // R_j[k]
 };
 
 /// Synthesises the record for r(x) [m] (called at x0 + v t + L_j for the
