@@ -235,6 +235,11 @@ def load_model(path, dataset):
             raise ValueError(f"/sample_rate: {rate:g} Hz differs from the dataset's "
                              f"{dataset['rate']:g} Hz: expected the model of this dataset")
         n = len(dataset["channels"][0])
+        # A fit whose profile starts late leaves out the first samples
+        # (the start-up transient's track part): no model there.
+        first = int(data.get("first_sample", 0))
+        if first > 0:
+            channels = [np.concatenate([np.full(first, np.nan), c]) for c in channels]
         if len(channels[0]) != n:
             raise ValueError(f"/contact_force: {len(channels[0])} samples per wheel but the "
                              f"dataset has {n}: expected the model of this dataset")

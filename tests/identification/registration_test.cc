@@ -113,8 +113,7 @@ TEST(Registration, FitRecoversOffsetAndSpeedAndUnbiasedTrack) {
               4.0 * s.uncertainty.std_error[m])
         << name << " = " << s.estimate[m];
   }
-  EXPECT_EQ(s.assessment.verdict, FitVerdict::kExplained)
-      << s.BriefReport();
+  EXPECT_EQ(s.assessment.verdict, FitVerdict::kExplained) << s.BriefReport();
 }
 
 TEST(Registration, FitThatDoesNotFreeTheOffsetSaysMisregistered) {
@@ -185,8 +184,58 @@ TEST(Verdict, StrictFitOfMisregisteredRecordExitsFourWithResultWritten) {
   EXPECT_THAT(r.err, HasSubstr("--free s,k,sH,kH,dx_irregularity"));
   std::ifstream result(out);
   EXPECT_TRUE(result.good()) << "the result is written before the exit code";
-  const testing::RunResult loose = testing::RunIdentify({"fit", in, "--out", out});
+  const testing::RunResult loose =
+      testing::RunIdentify({"fit", in, "--out", out});
   EXPECT_EQ(loose.exit_code, 0) << loose.err;
+}
+
+}  // namespace
+}  // namespace railid
+
+namespace railid {
+namespace {
+
+// The bundled noise-free record (50 m/s) cut to `seconds`, its profile
+// starting where the rear wheel stands at the first sample: no lead-in.
+Dataset WithoutLeadIn(double seconds) {
+  Dataset d = LoadDatasetFile(
+      RAILID_SOURCE_DIR
+      "/datasets/synthetic/manchester_ballasted_german_low_50ms_noise0.json");
+  for (auto& c : d.record.contact_force)
+    c.resize(static_cast<std::size_t>(seconds * d.record.sample_rate));
+  const double rear = d.record.x0 + BuildCoupledModel(d.params).L[3];
+  SampledProfile& profile = *d.irregularity;
+  const std::size_t j0 = static_cast<std::size_t>(
+      std::floor((rear - profile.x_start) / profile.dx));
+  profile.values.erase(profile.values.begin(), profile.values.begin() + j0);
+  profile.x_start += static_cast<double>(j0) * profile.dx;
+  return d;
+}
+
+TEST(LeadIn, ProfileStartingAtTheRearWheelFitsAsExactlyAsALongLeadIn) {
+  Dataset d = WithoutLeadIn(4.0);
+  const std::array<double, 3> truth = {
+      d.params.track.s, d.params.track.k, d.params.contact.sH};
+  d.params.track.s *= 1.15;  // a start away from the truth
+  d.params.track.k *= 0.9;
+  d.params.contact.sH *= 1.1;
+  const FitSummary s = Fit(d, FitOptions());
+  EXPECT_GT(s.skipped_samples, 0);
+  EXPECT_GT(s.transient_parameters, 0);
+  for (int m = 0; m < 3; ++m) {
+    EXPECT_NEAR(s.estimate[m] / truth[m], 1.0, 2e-3) << s.free[m].name;
+  }
+  EXPECT_NE(s.assessment.verdict, FitVerdict::kNotExplained) << s.BriefReport();
+}
+
+TEST(LeadIn, WithoutProjectionTheSameRecordIsReportedNotExplained) {
+  Dataset d = WithoutLeadIn(4.0);
+  FitOptions o;
+  o.residual.transient_projection = false;
+  const FitSummary s = Fit(d, o);
+  EXPECT_EQ(s.skipped_samples, 0);
+  EXPECT_EQ(s.assessment.verdict, FitVerdict::kNotExplained);
+  EXPECT_THAT(s.BriefReport(), HasSubstr("start-up transient"));
 }
 
 }  // namespace

@@ -67,8 +67,7 @@ std::string FitTermination::ToString() const {
 
 void FitOptions::Validate() const {
   if (global_evaluations < 1 || global_evaluations > 1000000) {
-    throw InputError(
-        "", "global_evaluations", "expected 1..1e6 evaluations");
+    throw InputError("", "global_evaluations", "expected 1..1e6 evaluations");
   }
   verdict.Validate();
   const double spacing = model_check.sleeper_spacing;
@@ -182,8 +181,7 @@ double Rms(const std::vector<double>& x, double mean) {
 
 // The model check, the parameters and the modelled record at `u`, and the
 // fit quality in the time domain, full band of the model.
-void AssessQuality(const Dataset& dataset,
-                   const RecordResidual& residual,
+void AssessQuality(const RecordResidual& residual,
                    const std::vector<double>& u,
                    const FitOptions& options,
                    FitSummary* out) {
@@ -195,7 +193,9 @@ void AssessQuality(const Dataset& dataset,
   quality.model_record = residual.ModelRecord(u.data());
   const std::array<std::vector<double>, 4>& model = quality.model_record;
   for (int i = 0; i < 4; ++i) {
-    const std::vector<double>& measured = dataset.record.contact_force[i];
+    // The residual's record: without the samples a late profile skips.
+    const std::vector<double>& measured =
+        residual.dataset().record.contact_force[i];
     double mean = 0.0;
     for (double x : measured) mean += x;
     mean /= static_cast<double>(measured.size());
@@ -253,6 +253,8 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
   for (const std::string& note : out.notes)
     if (options.progress) options.progress("note: " + note);
   out.lead_in = residual.lead_in();
+  out.skipped_samples = residual.skipped_samples();
+  out.transient_parameters = residual.transient_parameters();
   out.num_residuals = residual.num_residuals();
 
   Parameters<double> initial = dataset.params;
@@ -269,32 +271,53 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
     evaluations += out.global.evaluations;
   }
   double sigma = 0.0;
-  const std::unique_ptr<ceres::Problem> last = fit_internal::RunLocalStages(
+  std::unique_ptr<RecordResidual> refined;  // outlives `last`, which uses it
+  std::unique_ptr<ceres::Problem> last = fit_internal::RunLocalStages(
       residual, out.free, options, &u, &evaluations, &out.local, &sigma);
+  const RecordResidual* final_residual = &residual;
+  if (residual.transient_parameters() > 0) {
+    // Variable projection with the modes at the estimate: the basis of the
+    // initial parameters leaves an error that grows with their distance.
+    Dataset at_estimate = dataset;
+    at_estimate.params = residual.ParametersAt(u.data());
+    last.reset();
+    refined =
+        std::make_unique<RecordResidual>(at_estimate, out.free, setup.residual);
+    last = fit_internal::RunLocalStages(
+        *refined, out.free, options, &u, &evaluations, &out.local, &sigma);
+    final_residual = refined.get();
+    out.lead_in = refined->lead_in();
+    out.skipped_samples = refined->skipped_samples();
+    out.transient_parameters = refined->transient_parameters();
+  }
   for (int m = 0; m < n; ++m) out.estimate.push_back(out.free[m].Value(u[m]));
-  out.uncertainty = fit_internal::EstimateUncertainty(
-      last.get(), residual, out.free, u, sigma,
-      options.identifiable_relative_error, out.estimate);
+  out.uncertainty =
+      fit_internal::EstimateUncertainty(last.get(),
+                                        *final_residual,
+                                        out.free,
+                                        u,
+                                        sigma,
+                                        options.identifiable_relative_error,
+                                        out.estimate);
   out.evaluations = evaluations;
-  AssessQuality(dataset, residual, u, options, &out);
+  AssessQuality(*final_residual, u, options, &out);
   if (residual.speed_index() < 0 || residual.offset_index() < 0) {
     out.quality.registration = fit_internal::CheckRegistration(
-        residual, u, out.uncertainty.sigma);
+        *final_residual, u, out.uncertainty.sigma);
     out.quality.registration_checked = true;
     const std::string why =
         DescribeMisregistration(out.quality.registration, out.params.v);
     if (!why.empty()) out.notes.push_back("registration: " + why);
   }
   out.assessment =
-      AssessFit(out, dataset, residual.transient(), options.verdict);
+      AssessFit(out, dataset, final_residual->transient(), options.verdict);
   if (out.assessment.verdict == FitVerdict::kExact) {
     // The tests compare the residual with its own level, which is then the
     // engine's round-off and the record's storage precision, not noise.
     out.notes.erase(std::remove_if(out.notes.begin(),
                                    out.notes.end(),
                                    [](const std::string& note) {
-                                     return note.rfind("model check: ", 0) ==
-                                            0;
+                                     return note.rfind("model check: ", 0) == 0;
                                    }),
                     out.notes.end());
     out.notes.push_back(
@@ -325,11 +348,10 @@ std::string FitSummary::BriefReport() const {
                 quality.nrmse_time[3]);
   out += line;
   for (std::size_t m = 0; m < free.size(); ++m) {
-    const std::string why =
-        uncertainty.identifiable[m]
-            ? ""
-            : "  NOT IDENTIFIABLE from this record: " +
-                  uncertainty.identifiability_notes[m];
+    const std::string why = uncertainty.identifiable[m]
+                                ? ""
+                                : "  NOT IDENTIFIABLE from this record: " +
+                                      uncertainty.identifiability_notes[m];
     std::snprintf(line,
                   sizeof line,
                   "  %-6s %.6e %s  +- %.3e  95%% [%.6e, %.6e]",
@@ -342,8 +364,9 @@ std::string FitSummary::BriefReport() const {
     out += line + why + "\n";
   }
   if (assessment.verdict == FitVerdict::kExact) {
-    out += "model check: not applicable: the model reproduces the record to "
-           "its storage precision (a noise-free record)\n";
+    out +=
+        "model check: not applicable: the model reproduces the record to "
+        "its storage precision (a noise-free record)\n";
   } else {
     out += std::string("model check: ") +
            ToString(quality.model_check.verdict) + "\n";

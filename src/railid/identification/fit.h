@@ -15,12 +15,12 @@
 #include <utility>
 #include <vector>
 
+#include "railid/data/dataset.h"
 #include "railid/identification/fit_verdict.h"
 #include "railid/identification/free_parameters.h"
 #include "railid/identification/record_residual.h"
 #include "railid/identification/registration.h"
 #include "railid/identification/residual_diagnostics.h"
-#include "railid/data/dataset.h"
 
 namespace railid {
 
@@ -95,8 +95,8 @@ struct GlobalStage {
 /// The coarse registration search before the other stages, when v or
 /// dx_irregularity is free (registration.h).
 struct RegistrationStage {
-  bool ran = false;            ///< false: neither is free
-  RegistrationSearch search;   ///< its best point starts the fit
+  bool ran = false;           ///< false: neither is free
+  RegistrationSearch search;  ///< its best point starts the fit
 };
 
 /// The Ceres stages (band power, record, robust record).
@@ -110,12 +110,12 @@ struct LocalStage {
 
 /// The covariance of the estimate and what it says.
 struct Uncertainty {
-  bool covariance_ok = false;  ///< ceres::Covariance succeeded
-  double sigma = 0.0;  ///< noise estimate sqrt(2 cost / (m - p)) [N]
+  bool covariance_ok = false;     ///< ceres::Covariance succeeded
+  double sigma = 0.0;             ///< noise estimate sqrt(2 cost / (m - p)) [N]
   std::vector<double> std_error;  ///< [unit]; NaN where not identifiable
-  std::vector<std::array<double, 2>> ci95;  ///< 95 % intervals [unit]
-  std::vector<std::vector<double>> correlation;  ///< [-]; NaN: unknown
-  std::vector<bool> identifiable;  ///< per free parameter
+  std::vector<std::array<double, 2>> ci95;         ///< 95 % intervals [unit]
+  std::vector<std::vector<double>> correlation;    ///< [-]; NaN: unknown
+  std::vector<bool> identifiable;                  ///< per free parameter
   std::vector<std::string> identifiability_notes;  ///< why not, per name
 };
 
@@ -135,21 +135,27 @@ struct FitQuality {
 
 struct FitSummary {
   std::vector<FreeParameter> free;  ///< the resolved free set, in order
-  std::vector<double> initial;   ///< paper values at the start [unit]
-  std::vector<double> estimate;  ///< paper values at the optimum [unit]
+  std::vector<double> initial;      ///< paper values at the start [unit]
+  std::vector<double> estimate;     ///< paper values at the optimum [unit]
   FitMethod method = FitMethod::kLocal;
   uint64_t seed = 1;  ///< FitOptions::seed (recorded in the result)
   RegistrationStage registration;  ///< coarse search of v, dx_irregularity
-  GlobalStage global;       ///< the NLopt search (global method only)
-  LocalStage local;         ///< the Ceres stages
-  Uncertainty uncertainty;  ///< errors, intervals, identifiability
-  FitQuality quality;       ///< nrmse, model check, modelled record
+  GlobalStage global;              ///< the NLopt search (global method only)
+  LocalStage local;                ///< the Ceres stages
+  Uncertainty uncertainty;         ///< errors, intervals, identifiability
+  FitQuality quality;              ///< nrmse, model check, modelled record
   /// Whether the model explained the record, and if not, why.
   FitAssessment assessment;
-  int num_residuals = 0;           ///< record residuals m
-  int evaluations = 0;             ///< residual evaluations (all stages)
+  int num_residuals = 0;            ///< record residuals m
+  int evaluations = 0;              ///< residual evaluations (all stages)
   std::array<double, 2> band_hz{};  ///< residual band [Hz]
-  double lead_in = 0.0;            ///< [s]
+  double lead_in = 0.0;             ///< [s]
+  /// Record samples left out at the start (a profile that starts late: the
+  /// transient's track part) and the modal amplitudes estimated with the
+  /// fit (RecordResidual::transient_parameters); quality.model_record
+  /// starts after the skipped samples.
+  int skipped_samples = 0;
+  int transient_parameters = 0;
   std::vector<std::string> notes;  ///< remarks (short lead-in, ...)
   /// Wall time [s]; on stderr only, so that result files are reproducible.
   double time_s = 0.0;

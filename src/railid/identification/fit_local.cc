@@ -186,8 +186,11 @@ std::unique_ptr<ceres::Problem> RunLocalStages(
                                {ResidualKind::kRecord, FitLoss::kNone}};
   if (options.loss != FitLoss::kNone)
     stages.push_back({ResidualKind::kRecord, options.loss});
+  // The transient's modal amplitudes are parameters too (projected out).
   const int dof =
-      std::max(1, residual.num_residuals() - static_cast<int>(free.size()));
+      std::max(1,
+               residual.num_residuals() - static_cast<int>(free.size()) -
+                   residual.transient_parameters());
   std::unique_ptr<ceres::Problem> problem;
   for (std::size_t k = 0; k < stages.size(); ++k) {
     problem.reset();  // one problem on u at a time

@@ -12,6 +12,7 @@
 #include "railid/coupled/static_solution.h"
 #include "railid/identification/model_transfer.h"
 #include "railid/response/fast_frf.h"
+#include "railid/spectrum/spectrum.h"
 
 namespace railid {
 namespace {
@@ -86,12 +87,18 @@ RecordResidual::RecordResidual(const Dataset& dataset,
       dataset_, 0.0, "the fit", SynthesisLeadOut(fs, options.oversampling));
   reference_ = std::make_unique<CoupledModel>(BuildCoupledModel(p));
   const SampledProfile& profile = *dataset_.irregularity;
-  const double available =
-      (record.x0 + reference_->L[3] - profile.x_start) / p.v;
-  lead_in_ = std::min(available * (1.0 - 1e-12), 2.0 * required.seconds);
+  const auto available = [&] {
+    return (record.x0 + reference_->L[3] - profile.x_start) / p.v;
+  };
+  if (available() < required.seconds && options.transient_projection)
+    PrepareTransient(required, options);
+  lead_in_ = std::min(available() * (1.0 - 1e-12), 2.0 * required.seconds);
   lead_in_ = std::max(lead_in_, 0.0);
   transient_ = std::exp(-required.decay_rate * lead_in_);
-  if (lead_in_ < required.seconds) {
+  if (!transient_modes_.empty()) {
+    // What the projection leaves: the track's part after the skip.
+    transient_ = std::exp(-track_decay_ * lead_in_);
+  } else if (lead_in_ < required.seconds) {
     std::ostringstream note;
     note.precision(3);
     note << "the irregularity allows a lead-in of " << lead_in_
@@ -133,6 +140,10 @@ RecordResidual::RecordResidual(const Dataset& dataset,
                          Hz(fs / n) + ", exact up to " + Hz(f_exact) + ")");
   }
   num_residuals_ = 2 * 4 * static_cast<int>(band_bins_.size());
+  if (!transient_modes_.empty()) {
+    transient_basis_ = std::make_unique<TransientBasis>(
+        transient_modes_, band_bins_, record.size(), fs);
+  }
   measured_components_.resize(num_residuals_);
   {
     SynthesisWorkspace workspace;
@@ -242,7 +253,8 @@ void RecordResidual::Synthesize(
           H = w[0] * node_H[s];
           for (int a = 1; a < kStencil; ++a) H += w[a] * node_H[s + a];
           for (int i = 0; i < 4; ++i)
-            for (int j = 0; j < 4; ++j) (*F)(i) += H(i, j) * (*term.inputs)[j][k];
+            for (int j = 0; j < 4; ++j)
+              (*F)(i) += H(i, j) * (*term.inputs)[j][k];
         }
       },
       dynamic,
@@ -256,7 +268,8 @@ const WheelSpectra& RecordResidual::InputsAt(
     WheelSpectra* d_offset,
     SynthesisWorkspace* workspace) const {
   if (speed_ < 0 && offset_ < 0) return window_->inputs();
-  const double v = speed_ < 0 ? dataset_.params.v : free_[speed_].Value(u[speed_]);
+  const double v =
+      speed_ < 0 ? dataset_.params.v : free_[speed_].Value(u[speed_]);
   const double dx = ProfileOffsetAt(free_, u);
   const SampledProfile& profile = *dataset_.irregularity;
   const double x0 = dataset_.record.x0;
@@ -306,11 +319,10 @@ bool RecordResidual::ModelComponentsFor(const Parameters<double>& p,
   WheelSpectra inputs;
   window_->TransformInputs(
       [&](int j, double t) {
-        return EvaluateProfile(
-            profile,
-            std::clamp(x0 + input_speed * t + L[j] - offset,
-                       profile.x_start,
-                       profile.x_end()));
+        return EvaluateProfile(profile,
+                               std::clamp(x0 + input_speed * t + L[j] - offset,
+                                          profile.x_start,
+                                          profile.x_end()));
       },
       &inputs,
       workspace.get());
@@ -404,6 +416,7 @@ bool RecordResidual::Evaluate(const double* u,
   if (kind == ResidualKind::kRecord) {
     for (int r = 0; r < num_residuals_; ++r)
       residuals[r] = measured_components_[r] - model[r];
+    if (transient_basis_) ProjectTransient(residuals, &lanes);
     if (jacobian != nullptr) {
       for (int r = 0; r < num_residuals_; ++r)
         for (int m = 0; m < n; ++m)
@@ -452,7 +465,84 @@ std::array<std::vector<double>, 4> RecordResidual::ModelRecord(
   const StaticSolution<double> statics = SolveStaticDirect(p);
   for (int i = 0; i < 4; ++i)
     for (double& x : forces[i]) x += statics.contact_force[i];
+  if (transient_basis_) {
+    // The start-up transient the fit estimated (its modal amplitudes).
+    std::vector<double> model_components;
+    RAILID_CHECK(ModelComponentsAnyN(u, &model_components, nullptr),
+                 "model not defined at the estimate");
+    const std::size_t block = 2 * band_bins_.size();
+    for (int i = 0; i < 4; ++i) {
+      std::vector<double> r(block);
+      for (std::size_t c = 0; c < block; ++c)
+        r[c] = measured_components_[i * block + c] -
+               model_components[i * block + c];
+      const std::vector<double> t = transient_basis_->Fitted(r.data());
+      for (std::size_t k = 0; k < forces[i].size(); ++k) forces[i][k] += t[k];
+    }
+  }
   return forces;
+}
+
+void RecordResidual::ProjectTransient(double* residuals,
+                                      std::vector<double>* lanes) const {
+  const std::size_t block = 2 * band_bins_.size();
+  for (int i = 0; i < 4; ++i) transient_basis_->Project(residuals + i * block);
+  const std::size_t columns = lanes->size() / num_residuals_;
+  for (std::size_t m = 0; m < columns; ++m)
+    for (int i = 0; i < 4; ++i)
+      transient_basis_->Project(lanes->data() + m * num_residuals_ + i * block);
+}
+
+void RecordResidual::PrepareTransient(const LeadIn& required,
+                                      const ResidualOptions& options) {
+  const Parameters<double>& p = dataset_.params;
+  ForceRecord& record = dataset_.record;
+  const double fs = record.sample_rate;
+  SpectrumOptions spectrum_options;
+  const Spectrum spectrum = ComputeSpectrum(p, spectrum_options);
+  // The track's continuous part (and the track-dominated modes above the
+  // spectrum's band) decay at least like min(-sigma_p, k / 2 rhoA)
+  // (record.h, RequiredLeadIn): skip the samples until it is below the
+  // tolerance.
+  const double rho_a = p.track.rho * p.track.A;
+  track_decay_ = std::min(-spectrum.pinch_abscissa, p.track.k / (2.0 * rho_a));
+  const double available =
+      (record.x0 + reference_->L[3] - dataset_.irregularity->x_start) / p.v;
+  const double skip_s = std::max(
+      0.0,
+      std::log(1.0 / options.lead_in_tolerance) / track_decay_ - available);
+  const std::size_t skip = static_cast<std::size_t>(std::ceil(skip_s * fs));
+  if (!(track_decay_ > 0.0) || !spectrum.certified ||
+      4 * skip > record.size()) {
+    std::ostringstream note;
+    note << "the start-up transient is not projected out: "
+         << (!spectrum.certified
+                 ? "the spectrum is not certified"
+                 : "the track's part decays too slowly (" +
+                       std::to_string(skip) + " samples would be left out)");
+    notes_.push_back(note.str());
+    track_decay_ = 0.0;
+    return;
+  }
+  for (auto& channel : record.contact_force)
+    channel.erase(channel.begin(), channel.begin() + skip);
+  record.x0 += p.v * static_cast<double>(skip) / fs;
+  skipped_samples_ = static_cast<int>(skip);
+  for (const CoupledMode& mode : spectrum.modes) {
+    if (mode.w.imag() >= 0.0) transient_modes_.push_back(mode.w);
+  }
+  std::ostringstream note;
+  note.precision(3);
+  note << "the irregularity allows a lead-in of " << available << " s ("
+       << required.seconds << " s needed): the first " << skip << " samples ("
+       << static_cast<double>(skip) / fs
+       << " s) are left out until the track's part of the start-up transient "
+          "has decayed below "
+       << options.lead_in_tolerance << ", and the amplitudes of the "
+       << transient_modes_.size()
+       << " vehicle-track modes of the certified spectrum are estimated "
+          "with the fit (variable projection)";
+  notes_.push_back(note.str());
 }
 
 }  // namespace railid

@@ -26,8 +26,9 @@
 #include <vector>
 
 #include "railid/coupled/characteristic.h"
-#include "railid/identification/free_parameters.h"
 #include "railid/data/dataset.h"
+#include "railid/identification/free_parameters.h"
+#include "railid/identification/transient_basis.h"
 #include "railid/response/record.h"
 
 namespace railid {
@@ -50,6 +51,10 @@ struct ResidualOptions {
   double node_ratio = 1.004;      ///< [-]
   /// RequiredLeadIn tolerance for the coverage check.
   double lead_in_tolerance = 1e-8;
+  /// When the irregularity allows less lead-in than needed: leave out the
+  /// first samples until the track's part of the start-up transient has
+  /// decayed and estimate the modal amplitudes (transient_basis.h).
+  bool transient_projection = true;
   /// kBandPower bands: upper / lower edge at least this ratio ...
   double power_band_ratio = 1.05;
   /// ... and at least this many record bins.
@@ -78,8 +83,16 @@ class RecordResidual {
   std::array<double, 2> band_hz() const { return band_; }
   double lead_in() const { return lead_in_; }  ///< [s]
   /// Relative size of the start-up transient the lead-in leaves at the
-  /// initial parameters, exp(-decay_rate lead_in) [-].
+  /// initial parameters, exp(-decay_rate lead_in) [-] (with the transient
+  /// projected out: what the track's part leaves, exp(-decay lead_in)).
   double transient() const { return transient_; }
+  /// Samples left out at the start (the transient's track part) [-];
+  /// dataset() is the record without them.
+  int skipped_samples() const { return skipped_samples_; }
+  /// Linear nuisance parameters of the transient (all wheels) [-].
+  int transient_parameters() const {
+    return transient_basis_ ? 4 * transient_basis_->functions() : 0;
+  }
   int nodes() const { return static_cast<int>(nodes_.size()); }
 
   /// Residuals at u (size num_residuals()) and, if `jacobian` is not null,
@@ -151,6 +164,10 @@ class RecordResidual {
   // H at the nodes by the fast evaluator (values only).
   bool NodeValues(const Parameters<double>& p,
                   std::vector<Eigen::Matrix4cd>* node_H) const;
+  // Trims the record and collects the modes for a short lead-in.
+  void PrepareTransient(const LeadIn& required, const ResidualOptions& options);
+  // Projects the transient basis out of the residuals and the lanes.
+  void ProjectTransient(double* residuals, std::vector<double>* lanes) const;
   // A workspace from the pool (or a new one); give it back with Release.
   std::unique_ptr<SynthesisWorkspace> Acquire() const;
   void Release(std::unique_ptr<SynthesisWorkspace> workspace) const;
@@ -165,6 +182,10 @@ class RecordResidual {
   int offset_ = -1;  // free index of dx_irregularity, -1: not free
   double lead_in_ = 0.0;
   double transient_ = 0.0;
+  double track_decay_ = 0.0;  // [1/s], with the transient projected out
+  int skipped_samples_ = 0;
+  std::vector<std::complex<double>> transient_modes_;
+  std::unique_ptr<TransientBasis> transient_basis_;
   std::array<double, 2> band_;
   std::vector<double> nodes_;  // [Hz]
   // When no free parameter acts on the vehicle: its wheelset dynamic

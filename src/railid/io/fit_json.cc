@@ -132,10 +132,12 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
                      {"best", best}};
   }
   const std::array<double, 4>& nrmse = s.quality.nrmse_time;
-  out["fit_quality"] = {{"nrmse_time",
-                         json::array({nrmse[0], nrmse[1], nrmse[2], nrmse[3]})},
-                        {"band_hz", json::array({s.band_hz[0], s.band_hz[1]})},
-                        {"lead_in_s", s.lead_in}};
+  out["fit_quality"] = {
+      {"nrmse_time", json::array({nrmse[0], nrmse[1], nrmse[2], nrmse[3]})},
+      {"band_hz", json::array({s.band_hz[0], s.band_hz[1]})},
+      {"lead_in_s", s.lead_in},
+      {"skipped_samples", s.skipped_samples},
+      {"transient_parameters", s.transient_parameters}};
   out["model_check"] = ModelCheckToJson(s.quality.model_check);
   if (s.registration.ran) {
     const RegistrationSearch& r = s.registration.search;
@@ -165,6 +167,8 @@ nlohmann::ordered_json FitModelToJson(const FitSummary& summary,
   nlohmann::ordered_json model;
   model["format"] = kFitModelFormat;
   model["sample_rate"] = dataset.record.sample_rate;
+  if (summary.skipped_samples > 0)
+    model["first_sample"] = summary.skipped_samples;
   model["contact_force"] = summary.quality.model_record;
   return model;
 }
