@@ -5,10 +5,10 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
-#include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
 #include "railid/core/constants.h"
+#include "railid/numerics/any_size_fft.h"
 #include "railid/response/record.h"
 
 namespace railid {
@@ -72,18 +72,18 @@ std::vector<double> Upsample(const std::vector<double>& x, int q) {
     const double w = 0.5 - 0.5 * std::cos(kPi * u);
     padded[k] = (1.0 - w) * x.back() + w * x.front();
   }
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<std::complex<double>> coarse(np / 2 + 1);
-  fft.fwd(coarse.data(), padded.data(), static_cast<Eigen::Index>(np));
+  // m = np q has q's prime factors, which can be large (AnySizeFft).
+  FftWorkspace fft;
+  std::vector<std::complex<double>> coarse;
+  fft.Forward(padded, &coarse);
   const std::size_t m = np * q;
   std::vector<std::complex<double>> fine(m / 2 + 1, 0.0);
   for (std::size_t k = 0; k < coarse.size(); ++k) {
     fine[k] = static_cast<double>(q) * coarse[k];
   }
   if (np % 2 == 0) fine[np / 2] *= 0.5;  // the coarse Nyquist bin, shared
-  std::vector<double> out(m);
-  fft.inv(out.data(), fine.data(), static_cast<Eigen::Index>(m));
+  std::vector<double> out;
+  fft.Inverse(fine.data(), m, &out);
   out.resize((n - 1) * q + 1);
   return out;
 }
@@ -197,20 +197,18 @@ FeRecord SimulateFe(const Parameters<double>& p,
   if (o.anti_aliasing) {
     const std::size_t n = FastFftSize(kept);
     const double fs_int = t.substeps * o.sample_rate;
-    Eigen::FFT<double> fft;
-    fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+    FftWorkspace fft;
     std::vector<std::complex<double>> spectrum;
     std::vector<double> buffer(n);
     for (int i = 0; i < 4; ++i) {
       // Held at its last value over the fast-size padding.
       std::copy(series[i].begin(), series[i].end(), buffer.begin());
       std::fill(buffer.begin() + kept, buffer.end(), series[i].back());
-      spectrum.assign(n / 2 + 1, 0.0);
-      fft.fwd(spectrum.data(), buffer.data(), static_cast<Eigen::Index>(n));
+      fft.Forward(buffer, &spectrum);
       for (std::size_t k = 0; k < spectrum.size(); ++k) {
         spectrum[k] *= AntiAliasingTaper(k * fs_int / n, t.f_pass, t.f_stop);
       }
-      fft.inv(buffer.data(), spectrum.data(), static_cast<Eigen::Index>(n));
+      fft.Inverse(spectrum.data(), n, &buffer);
       series[i].assign(buffer.begin(), buffer.begin() + kept);
     }
   }

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
 #include "railid/core/constants.h"
@@ -245,13 +244,16 @@ void RecordResidual::BandComponents(
   const double scale =
       std::sqrt(2.0 / static_cast<double>(dataset_.record.size()));
   const std::size_t bins = band_bins_.size();
-  workspace->fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
-  std::vector<std::complex<double>>& spectrum = workspace->spectrum[0];
+  // Wheels in pairs: a Bluestein length (a record of any length n) then
+  // costs one complex transform per two wheels.
+  std::array<std::vector<std::complex<double>>, 4>& spectrum =
+      workspace->spectrum;
+  workspace->fft.Forward(dynamic[0], dynamic[1], &spectrum[0], &spectrum[1]);
+  workspace->fft.Forward(dynamic[2], dynamic[3], &spectrum[2], &spectrum[3]);
   for (int i = 0; i < 4; ++i) {
-    workspace->fft.fwd(spectrum, dynamic[i]);
     for (std::size_t b = 0; b < bins; ++b) {
-      out[2 * (i * bins + b)] = scale * spectrum[band_bins_[b]].real();
-      out[2 * (i * bins + b) + 1] = scale * spectrum[band_bins_[b]].imag();
+      out[2 * (i * bins + b)] = scale * spectrum[i][band_bins_[b]].real();
+      out[2 * (i * bins + b) + 1] = scale * spectrum[i][band_bins_[b]].imag();
     }
   }
 }

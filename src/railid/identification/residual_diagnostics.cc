@@ -5,9 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
-#include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
+#include "railid/numerics/any_size_fft.h"
 
 namespace railid {
 namespace {
@@ -200,7 +200,7 @@ void CheckPairs(const ResidualSpectrum& s,
   const int bins = s.bins();
   d->correlation_threshold =
       std::sqrt(std::log(6.0 * n / o.false_alarm) / bins);
-  Eigen::FFT<double> fft;
+  FftWorkspace fft;
   std::array<double, 4> energy{};
   for (int i = 0; i < 4; ++i)
     for (double p : power[i]) energy[i] += p;
@@ -212,7 +212,7 @@ void CheckPairs(const ResidualSpectrum& s,
       std::vector<std::complex<double>> y(n, 0.0), c;
       for (int q = 0; q < bins; ++q)
         y[s.first_bin + q] = s.e[a][q] * std::conj(s.e[b][q]);
-      fft.inv(c, y);
+      fft.Inverse(y, &c);
       PairCheck pair;
       pair.wheel_a = a;
       pair.wheel_b = b;
@@ -276,12 +276,11 @@ ResidualSpectrum ResidualSpectrumAt(const RecordResidual& residual,
   std::vector<double> e(residual.num_residuals());
   RAILID_CHECK(residual.Evaluate(u.data(), e.data(), nullptr),
                "the model is not defined at the estimate");
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  FftWorkspace fft;
   const double scale = std::sqrt(2.0 / n);
   for (int i = 0; i < 4; ++i) {
     std::vector<std::complex<double>> spectrum;
-    fft.fwd(spectrum, record.contact_force[i]);
+    fft.Forward(record.contact_force[i], &spectrum);
     for (int b = 0; b < bins; ++b) {
       s.e[i].emplace_back(e[2 * (i * bins + b)], e[2 * (i * bins + b) + 1]);
       s.measured[i].push_back(scale * spectrum[s.first_bin + b]);

@@ -7,7 +7,6 @@
 #include <complex>
 #include <random>
 #include <sstream>
-#include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
 #include "railid/core/constants.h"
@@ -133,8 +132,7 @@ RecordWindow::RecordWindow(const CoupledModel& model,
   first_ = n_ - record_internal - lead_out;
   taper_band_ = TaperBand(fs, p);
 
-  Eigen::FFT<double> fft;
-  fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
+  FftWorkspace fft;
   const std::size_t bins = n_ / 2 + 1;
   std::vector<double> samples(n_);
   // The fast-size padding and the rounding of the lead-in and lead-out to
@@ -151,8 +149,7 @@ RecordWindow::RecordWindow(const CoupledModel& model,
           t_last);
       samples[k] = r(x0 + v * t + model.L[j]);
     }
-    input_[j].resize(bins);
-    fft.fwd(input_[j].data(), samples.data(), static_cast<Eigen::Index>(n_));
+    fft.Forward(samples, &input_[j]);
   }
   active_bins_ = 0;
   while (active_bins_ < bins && taper(active_bins_) > 0.0) ++active_bins_;
@@ -172,7 +169,6 @@ void RecordWindow::Apply(
     SynthesisWorkspace* workspace) const {
   SynthesisWorkspace local;
   SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
-  ws.fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   // F vanishes from f_s/2 (the taper), so the record samples, every p-th
   // internal sample, are the n/p-point inverse of bins 0..n/(2p) once the
   // offset of the first sample from the coarse grid is a phase ramp
@@ -203,10 +199,8 @@ void RecordWindow::Apply(
       F[i][k] = weight * sum;
     }
   }
-  ws.samples.resize(coarse);
   for (int i = 0; i < 4; ++i) {
-    ws.fft.inv(
-        ws.samples.data(), F[i].data(), static_cast<Eigen::Index>(coarse));
+    ws.fft.Inverse(F[i].data(), coarse, &ws.samples);
     (*dynamic)[i].resize(options_.samples);
     for (std::size_t m = 0; m < options_.samples; ++m)
       (*dynamic)[i][m] = ws.samples[start + m * stride];

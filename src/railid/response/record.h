@@ -28,10 +28,10 @@
 #include <functional>
 #include <limits>
 #include <string>
-#include <unsupported/Eigen/FFT>
 #include <vector>
 
 #include "railid/coupled/characteristic.h"
+#include "railid/numerics/any_size_fft.h"
 #include "railid/params/parameters.h"
 
 namespace railid {
@@ -93,10 +93,10 @@ struct SynthesizedRecord {
   int frf_evaluations = 0;   ///< exact evaluations of H
 };
 
-/// FFT plans and buffers reused across RecordWindow::Apply calls (kissfft
-/// recomputes its twiddles for every new plan). One per thread.
+/// FFT plans and buffers reused across RecordWindow::Apply calls (a new
+/// plan recomputes its twiddles or its chirp). One per thread.
 struct SynthesisWorkspace {
-  Eigen::FFT<double> fft;                                     ///< plans by size
+  FftWorkspace fft;                                           ///< plans by size
   std::array<std::vector<std::complex<double>>, 4> spectrum;  ///< F_i[k]
   std::vector<double> samples;  ///< inverse output
 };
