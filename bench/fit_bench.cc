@@ -3,14 +3,17 @@
 // (50 m/s, German low + rail roughness, 2 % noise), four free parameters
 // (s, k, sH, kH). Goals of the identification issue: <= 1 s local, <= 10 s
 // global, one core. Local starts a factor 2 off in every parameter; global
-// sees the box [truth / 4, 4 truth] only.
+// sees the box [truth / 4, 4 truth] only. Also one residual evaluation with
+// its Jacobian for record lengths of any prime factors.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <variant>
+#include <vector>
 
 #include "railid/identification/fit.h"
+#include "railid/identification/record_residual.h"
 #include "railid/io/irregularity_json.h"
 #include "railid/io/params_json.h"
 #include "railid/workflows/simulate.h"
@@ -19,7 +22,7 @@ namespace {
 
 // The bundled datasets' irregularity (German low, 0.5-80 m, plus Sato's rail
 // roughness on its own 3-500 mm band), as `identify simulate` would use it.
-railid::Dataset Record() {
+railid::Dataset Record(double duration = 10.0) {
   railid::Parameters<double> p = railid::LoadParametersFile(
       RAILID_SOURCE_DIR "/datasets/params/manchester_ballasted.json");
   p.contact.kH = 5e4;
@@ -27,7 +30,7 @@ railid::Dataset Record() {
       std::get<railid::IrregularitySpec>(railid::LoadIrregularityFile(
           RAILID_SOURCE_DIR "/datasets/irregularity/german_low_rough.json"));
   railid::SimulateOptions o;
-  o.duration = 10.0;
+  o.duration = duration;  // n = round(T f_s)
   o.noise_relative = 0.02;
   return railid::Simulate(p, "P.json", spec, "", o).dataset;
 }
@@ -80,5 +83,28 @@ void BM_FitGlobal4Parameters10s(benchmark::State& state) {
   Run(d, o, state);
 }
 BENCHMARK(BM_FitGlobal4Parameters10s)->Unit(benchmark::kSecond)->Iterations(1);
+
+// RecordResidual::Evaluate with its 4-column Jacobian (one iteration of a
+// fit) for n = 16381 (prime), 16384 = 2^14 and 16380 = 3 5 7 156 samples at
+// 2048 Hz: the record DFT of length n is O(n log n) for any n (issue 16:
+// within 1.5x of each other).
+void BM_RecordResidualEvaluateJacobian(benchmark::State& state) {
+  const railid::Dataset d = Record(state.range(0) / 2048.0);
+  const std::vector<railid::FreeParameter> free =
+      railid::MakeFreeParameters({"s", "k", "sH", "kH"}, {}, d.params, "", "");
+  const railid::RecordResidual residual(d, free, {});
+  const std::vector<double> u = {0.45, 0.5, 0.42, 0.6};
+  std::vector<double> e(residual.num_residuals());
+  std::vector<double> J(e.size() * free.size());
+  for (auto _ : state)
+    benchmark::DoNotOptimize(residual.Evaluate(u.data(), e.data(), J.data()));
+  state.counters["samples"] = static_cast<double>(d.record.size());
+}
+BENCHMARK(BM_RecordResidualEvaluateJacobian)
+    ->Arg(16381)
+    ->Arg(16384)
+    ->Arg(16380)
+    ->Unit(benchmark::kMillisecond)
+    ->MinTime(2.0);
 
 }  // namespace
