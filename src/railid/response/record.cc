@@ -7,7 +7,6 @@
 #include <complex>
 #include <random>
 #include <sstream>
-#include <unsupported/Eigen/FFT>
 
 #include "railid/core/check.h"
 #include "railid/core/constants.h"
@@ -159,12 +158,10 @@ void RecordWindow::TransformInputs(
     SynthesisWorkspace* workspace) const {
   SynthesisWorkspace local;
   SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
-  ws.fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   ws.samples.resize(n_);
   for (int j = 0; j < 4; ++j) {
     for (std::size_t k = 0; k < n_; ++k) ws.samples[k] = sample(j, InputTime(k));
-    (*out)[j].resize(n_ / 2 + 1);
-    ws.fft.fwd((*out)[j].data(), ws.samples.data(), static_cast<Eigen::Index>(n_));
+    ws.fft.Forward(ws.samples, &(*out)[j]);
   }
 }
 
@@ -200,7 +197,6 @@ void RecordWindow::ApplySpectrum(
     SynthesisWorkspace* workspace) const {
   SynthesisWorkspace local;
   SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
-  ws.fft.SetFlag(Eigen::FFT<double>::HalfSpectrum);
   // F vanishes from f_s/2 (the taper), so the record samples, every p-th
   // internal sample, are the n/p-point inverse of bins 0..n/(2p) once the
   // offset of the first sample from the coarse grid is a phase ramp
@@ -227,10 +223,8 @@ void RecordWindow::ApplySpectrum(
                     : std::polar(1.0, ramp * static_cast<double>(k)));
     for (int i = 0; i < 4; ++i) F[i][k] = weight * Fk(i);
   }
-  ws.samples.resize(coarse);
   for (int i = 0; i < 4; ++i) {
-    ws.fft.inv(
-        ws.samples.data(), F[i].data(), static_cast<Eigen::Index>(coarse));
+    ws.fft.Inverse(F[i].data(), coarse, &ws.samples);
     (*dynamic)[i].resize(options_.samples);
     for (std::size_t m = 0; m < options_.samples; ++m)
       (*dynamic)[i][m] = ws.samples[start + m * stride];
