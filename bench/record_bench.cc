@@ -39,6 +39,7 @@ void BM_SynthesizeRecord10s2048Hz(benchmark::State& state) {
       profile.dx,
       static_cast<std::size_t>((span[1] - profile.x_start) / profile.dx) + 2,
       1);
+  options.coverage_end = profile.x_end();
   for (auto _ : state) {
     benchmark::DoNotOptimize(railid::SynthesizeRecord(
         model,

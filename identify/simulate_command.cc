@@ -44,6 +44,7 @@ struct Options {
   std::vector<std::string> free;
   std::vector<double> band;
   std::string out_path;
+  std::string before = "zero";
   bool quiet = false;
 };
 
@@ -170,6 +171,14 @@ void Run(const Options& a) {
   if (!a.x0.empty()) o.x0 = a.x0[0];
   ParseNoise(a.noise, &o);
   o.noise_seed = a.seed;
+  if (a.before != "zero" && a.before != "refuse") {
+    throw InputError("",
+                     "--before",
+                     "\"" + a.before +
+                         "\": expected \"zero\" (r = 0 before the profile's "
+                         "first point) or \"refuse\"");
+  }
+  o.before = a.before == "zero" ? BeforeProfile::kZero : BeforeProfile::kRefuse;
   o.oversampling = a.oversampling;
   if (!a.dx.empty()) o.profile_dx = a.dx[0];
   o.description = a.description;
@@ -359,6 +368,12 @@ void AddSimulateCommand(CLI::App& app) {
                   a->out_path,
                   "Write the dataset to FILE (atomically) instead of stdout")
       ->type_name("FILE");
+  cmd->add_option("--before",
+                  a->before,
+                  "A sampled profile that starts after the lead-in does: zero "
+                  "(r = 0 there, as a run from rest sees it; a note gives the "
+                  "transient) or refuse")
+      ->capture_default_str();
   cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
   cmd->callback([a]() { Run(*a); });
 }

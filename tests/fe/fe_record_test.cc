@@ -152,6 +152,7 @@ TEST(SimulateFe, RandomRecordMatchesTheExactEngine) {
   const SampledProfile profile =
       RandomProfile(p, so.sample_rate, span[0], std::max(span[1], fe_span[1]));
   const auto r = [&](double x) { return EvaluateProfile(profile, x); };
+  so.coverage_end = profile.x_end();
   const SynthesizedRecord exact = SynthesizeRecord(model, r, x0, so);
   const FeRecord fe = SimulateFe(p, ContinuousSupport(p), r, x0, o);
   for (int i = 0; i < 4; ++i) {

@@ -78,7 +78,7 @@ Dataset FullDataset() {
   d.fit = FitSettings{{"sH", "s", "k"},
                       {{"s", {1e7, 1e9}}, {"sH", {1e8, 1e10}}},
                       std::array<double, 2>{2.0, 80.0}};
-  d.generator = GeneratorInfo{"identify simulate", "fe", 150.0, 11, 3};
+  d.generator = GeneratorInfo{"identify simulate", "fe", 150.0, 11, 3, 12.5};
   return d;
 }
 
@@ -132,6 +132,7 @@ void ExpectSameDataset(const Dataset& a, const Dataset& b) {
     EXPECT_EQ(a.generator->noise_sigma, b.generator->noise_sigma);
     EXPECT_EQ(a.generator->noise_seed, b.generator->noise_seed);
     EXPECT_EQ(a.generator->irregularity_seed, b.generator->irregularity_seed);
+    EXPECT_EQ(a.generator->zero_filled_m, b.generator->zero_filled_m);
   }
 }
 
@@ -449,6 +450,10 @@ TEST(DatasetFromJson, EveryErrorPathNamesPointerValueAndUnit) {
        {"missing key \"program\""},
        true},
       {"/generator/seed", 1, "/generator", {"unknown key \"seed\""}},
+      {"/generator/zero_filled_m",
+       -1,
+       "/generator/zero_filled_m",
+       {"-1", "non-negative number in m"}},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.pointer + " = " + c.value.dump());

@@ -135,21 +135,33 @@ TEST(SynthesizeRecord, ReadsTheIrregularityOnlyInsideItsSpan) {
   options.lead_in = 3.0;
   const auto span = IrregularitySpan(model, 5.0, options);
   EXPECT_DOUBLE_EQ(span[0], 5.0 + model.L[3] - p.v * 3.0);
-  // The end: the last sample's leading wheel plus a lead-out under 0.3 s.
-  EXPECT_GT(span[1], 5.0 + p.v * 1.0 + model.L[0]);
-  EXPECT_LT(span[1], 5.0 + p.v * 1.3 + model.L[0]);
-  double lo = 1e300, hi = -1e300;
-  SynthesizeRecord(
-      model,
-      [&](double x) {
-        lo = std::min(lo, x);
-        hi = std::max(hi, x);
-        return 0.0;
-      },
-      5.0,
-      options);
-  EXPECT_DOUBLE_EQ(lo, span[0]);
-  EXPECT_NEAR(hi, span[1], 1e-9 * std::abs(span[1]));
+  // The end: the leading wheel at the last sample (the forces are causal).
+  EXPECT_DOUBLE_EQ(span[1], 5.0 + p.v * 1.0 + model.L[0]);
+  const auto read = [&](const SynthesisOptions& o) {
+    std::array<double, 2> range = {1e300, -1e300};
+    SynthesizeRecord(
+        model,
+        [&](double x) {
+          range[0] = std::min(range[0], x);
+          range[1] = std::max(range[1], x);
+          return 0.0;
+        },
+        5.0,
+        o);
+    return range;
+  };
+  // Uncovered, the window reads on through its lead-out (under 0.3 s) ...
+  const std::array<double, 2> open = read(options);
+  EXPECT_DOUBLE_EQ(open[0], span[0]);
+  EXPECT_NEAR(open[1],
+              span[1] + p.v * SynthesisLeadOut(2048.0, 2),
+              1e-9 * std::abs(span[1]));
+  EXPECT_LT(SynthesisLeadOut(2048.0, 2), 0.3);
+  // ... and never past coverage_end.
+  options.coverage_end = span[1];
+  const std::array<double, 2> held = read(options);
+  EXPECT_DOUBLE_EQ(held[0], span[0]);
+  EXPECT_EQ(held[1], span[1]);
 }
 
 // One-sided Welch PSD [N^2/Hz]: Hann segments of `segment` samples, 50 %
@@ -213,6 +225,7 @@ TEST(SynthesizeRecord, RandomRecordPsdIsTransferSquaredTimesIrregularityPsd) {
                                    n,
                                    3,
                                    1000);
+  options.coverage_end = profile.x_end();
   const SynthesizedRecord rec = SynthesizeRecord(
       model,
       [&](double x) { return EvaluateProfile(profile, x); },

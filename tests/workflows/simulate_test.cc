@@ -7,12 +7,14 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <complex>
 #include <cstdlib>
 #include <filesystem>
 #include <functional>
 
+#include "railid/core/format.h"
 #include "railid/coupled/static_solution.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/params_json.h"
@@ -97,10 +99,7 @@ TEST(Simulate, HarmonicSpecGivesTheFrfThroughTheSampledProfile) {
   EXPECT_EQ(fine.dataset.truth[0].second, p.track.s);
   EXPECT_FALSE(fine.dataset.fit.has_value());
   // The dataset's own coverage rule accepts what was written.
-  RequireIrregularityCoverage(fine.dataset,
-                              fine.lead_in.seconds,
-                              "the test",
-                              SynthesisLeadOut(2048.0, 2));
+  RequireIrregularityCoverage(fine.dataset, fine.lead_in.seconds, "the test");
 }
 
 TEST(Simulate, RelativeNoiseHasTheRequestedLevelAndIsSeeded) {
@@ -142,12 +141,56 @@ TEST(Simulate, ProfileShortfallIsNamedInMetres) {
   SimulateOptions o;
   o.duration = 1.0;
   o.x0 = 150.0;
+  o.before = BeforeProfile::kRefuse;
   const InputError e = CatchInputError(
       [&] { Simulate(p, kManchester, profile, "prof.json", o); });
   EXPECT_EQ(e.file(), "prof.json");
   EXPECT_EQ(e.where(), "/values");
   EXPECT_THAT(e.detail(), HasSubstr("missing at the start"));
   EXPECT_THAT(e.detail(), HasSubstr(" m"));
+  // The end is the leading wheel at the last sample (n = 2048 at 2048 Hz),
+  // x0 + v 2047 / 2048 s + L_1; the lead-out past it is not asked for.
+  const double end = 150.0 + p.v * 2047.0 / 2048.0 + Derive(p).L[0];
+  EXPECT_THAT(e.detail(),
+              HasSubstr(FormatMetres(end - 200.0) + " missing at the end"));
+  profile.values.resize(static_cast<std::size_t>(std::ceil(end / 0.01)) + 1);
+  o.before = BeforeProfile::kZero;
+  EXPECT_NO_THROW(Simulate(p, kManchester, profile, "prof.json", o));
+}
+
+// --before zero: a zero-filled lead-in gives the record of the profile with
+// its zeros written out (a second synthesis path: the profile given whole),
+// and the dataset stores that profile and says how much was filled.
+TEST(Simulate, ZeroBeforeTheProfileIsTheRecordOfTheZeroPaddedProfile) {
+  const Parameters<double> p = LoadParametersFile(kManchester);
+  const LeadIn lead = RequiredLeadIn(p, 1e-8);
+  SimulateOptions o;
+  o.duration = 0.5;
+  o.x0 = 100.0;
+  o.force_resolution = 0.0;
+  SampledProfile profile;
+  profile.dx = 0.05;
+  profile.x_start = 50.0;
+  for (int j = 0; j < 2000; ++j)
+    profile.values.push_back(1e-3 * std::sin(0.7 * j * profile.dx));
+  const SimulationResult zero = Simulate(p, kManchester, profile, "", o);
+  const double filled =
+      profile.x_start - (100.0 + Derive(p).L[3] - p.v * lead.seconds);
+  EXPECT_NEAR(zero.zero_filled_m, filled, profile.dx);
+  ASSERT_TRUE(zero.dataset.generator->zero_filled_m.has_value());
+  EXPECT_EQ(*zero.dataset.generator->zero_filled_m, zero.zero_filled_m);
+  ASSERT_FALSE(zero.notes.empty());
+  EXPECT_THAT(zero.notes.back(), HasSubstr("zero-filled"));
+  SampledProfile padded = profile;
+  const auto m = static_cast<std::size_t>(
+      std::llround(zero.zero_filled_m / profile.dx));
+  padded.values.insert(padded.values.begin(), m, 0.0);
+  padded.x_start -= static_cast<double>(m) * profile.dx;
+  EXPECT_EQ(zero.dataset.irregularity->values, padded.values);
+  const SimulationResult given = Simulate(p, kManchester, padded, "", o);
+  EXPECT_EQ(given.dataset.record.contact_force,
+            zero.dataset.record.contact_force);
+  EXPECT_FALSE(given.dataset.generator->zero_filled_m.has_value());
 }
 
 TEST(Simulate, RejectsStandingAndUnstableVehiclesAndBadOptions) {
@@ -250,6 +293,47 @@ TEST(SimulateCommand, WritesADatasetThatLoads) {
   ASSERT_TRUE(d.irregularity.has_value());
 }
 
+TEST(SimulateCommand, BeforeChoosesBetweenZerosAndRefusal) {
+  // A 1100 m profile from x = 0 and x0 = 1000 m: the trailing wheel starts
+  // at 989.22 m, and the 20.37 s lead-in at 50 m/s wants 29.3 m more behind
+  // the profile, 30 points of its 1 m grid.
+  const testing::TempDir dir("railid_simulate");
+  std::string values;
+  for (int j = 0; j <= 1100; ++j)
+    values += (j ? "," : "") + std::to_string(1e-4 * std::sin(0.9 * j));
+  dir.File("p.json", R"({"x_start": 0, "dx": 1, "values": [)" + values + "]}");
+  const auto run = [&](const std::vector<std::string>& extra) {
+    std::vector<std::string> args = {"simulate",
+                                     "--params",
+                                     kManchester,
+                                     "--irregularity",
+                                     dir.Path("p.json"),
+                                     "--duration",
+                                     "0.5",
+                                     "--x0",
+                                     "1000",
+                                     "--out",
+                                     dir.Path("d.json")};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return testing::RunIdentify(args);
+  };
+  const testing::RunResult zero = run({});
+  ASSERT_EQ(zero.exit_code, 0) << zero.err;
+  EXPECT_THAT(zero.err, HasSubstr("m zero-filled"));
+  const Dataset d = LoadDatasetFile(dir.Path("d.json"));
+  ASSERT_TRUE(d.generator->zero_filled_m.has_value());
+  EXPECT_EQ(*d.generator->zero_filled_m, 30.0);
+  EXPECT_EQ(d.irregularity->x_start, -30.0);
+  std::filesystem::remove(dir.Path("d.json"));
+  const testing::RunResult refuse = run({"--before", "refuse"});
+  EXPECT_EQ(refuse.exit_code, 2);
+  EXPECT_THAT(refuse.err, HasSubstr("m missing at the start"));
+  const testing::RunResult bad = run({"--before", "smooth"});
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--before: \"smooth\": expected \"zero\""));
+  EXPECT_FALSE(std::filesystem::exists(dir.Path("d.json")));
+}
+
 TEST(SimulateCommand, BadNoiseAndEngineExitTwoWithoutOutput) {
   const testing::TempDir dir("railid_simulate");
   dir.File("h.json", kHarmonicSpec);
@@ -297,8 +381,7 @@ TEST(BundledDatasets, LoadWithTheirTruthAndFitBlocks) {
     ASSERT_TRUE(d.fit.has_value());
     ASSERT_TRUE(d.irregularity.has_value());
     const LeadIn lead = RequiredLeadIn(d.params, 1e-8);
-    RequireIrregularityCoverage(
-        d, lead.seconds, "the test", SynthesisLeadOut(d.record.sample_rate, 2));
+    RequireIrregularityCoverage(d, lead.seconds, "the test");
     for (const auto& [name, value] : d.truth) {
       Parameters<double> copy = d.params;
       EXPECT_EQ(ParameterByIndex(copy, ParameterIndex(name)), value) << name;

@@ -14,15 +14,13 @@ namespace {
 
 // The span [lo, hi] of the wheel positions x0 + v t + L_i, t in [-lead_in,
 // duration].
-std::array<double, 2> WheelSpan(const Dataset& dataset,
-                                double lead_in,
-                                double lead_out) {
+std::array<double, 2> WheelSpan(const Dataset& dataset, double lead_in) {
   const DerivedQuantities<double> d = Derive(dataset.params);
   const auto [l_min, l_max] = std::minmax_element(d.L.begin(), d.L.end());
   const double v = dataset.params.v;
   const double x0 = dataset.record.x0;
   return {x0 - v * lead_in + *l_min,
-          x0 + v * (dataset.record.duration() + lead_out) + *l_max};
+          x0 + v * dataset.record.duration() + *l_max};
 }
 
 }  // namespace
@@ -34,16 +32,13 @@ double ForceRecord::duration() const {
 
 void RequireIrregularityCoverage(const Dataset& dataset,
                                  double lead_in,
-                                 const std::string& purpose,
-                                 double lead_out) {
+                                 const std::string& purpose) {
   RAILID_CHECK(std::isfinite(lead_in) && lead_in >= 0.0,
                "lead_in = " << lead_in);
-  RAILID_CHECK(std::isfinite(lead_out) && lead_out >= 0.0,
-               "lead_out = " << lead_out);
   const JsonPath at{dataset.file, "/irregularity"};
-  const auto [need_lo, need_hi] = WheelSpan(dataset, lead_in, lead_out);
+  const auto [need_lo, need_hi] = WheelSpan(dataset, lead_in);
   const std::string times = "t in [" + FormatNumber(0.0 - lead_in) + ", " +
-                            FormatNumber(dataset.record.duration() + lead_out) +
+                            FormatNumber(dataset.record.duration()) +
                             "] s";
   const std::string span =
       "[" + FormatNumber(need_lo) + ", " + FormatNumber(need_hi) + "] m";

@@ -49,6 +49,9 @@ struct GeneratorInfo {
   uint64_t noise_seed = 0;   ///< seed of the noise
   /// Seed of a generated irregularity (absent for a sampled profile).
   std::optional<uint64_t> irregularity_seed;
+  /// Metres of lead-in before a sampled profile taken as r = 0 (absent:
+  /// none).
+  std::optional<double> zero_filled_m;
 };
 
 struct Dataset {
@@ -65,15 +68,15 @@ struct Dataset {
 
 /// Throws InputError (dataset.file, "/irregularity", ...) unless the
 /// irregularity covers every wheel position x0 + v t + L_i for t in
-/// [-lead_in, duration + lead_out] [s], naming the shortfall in metres at
-/// either end (record synthesis reads a short lead-out past the record:
-/// SynthesisLeadOut in response/record.h). Throws too when there is no
-/// irregularity, saying that `purpose` ("record synthesis", "the
+/// [-lead_in, duration] [s], naming the shortfall in metres at either end.
+/// The end is the leading wheel at the last sample: the forces are causal,
+/// and record synthesis holds the input past what is covered
+/// (SynthesisOptions::coverage_end in response/record.h). Throws too when
+/// there is no irregularity, saying that `purpose` ("record synthesis", "the
 /// frequency-response fit") needs one.
 void RequireIrregularityCoverage(const Dataset& dataset,
                                  double lead_in,
-                                 const std::string& purpose,
-                                 double lead_out = 0.0);
+                                 const std::string& purpose);
 
 /// One line for people about what the dataset allows: "" when it is
 /// complete, otherwise what is missing and what can still be done ("no

@@ -60,7 +60,9 @@ std::string Where(const ForceRecord& record, double v, std::size_t n) {
 }
 
 // The window's own dataset: its samples, the irregularity it needs (lead-in
-// included) and the start values.
+// included, and the synthesis lead-out where the profile has it, so that an
+// inner window's last samples see the real rail, not the held extension)
+// and the start values.
 Dataset WindowDataset(const Dataset& dataset,
                       const ProfilePlan& plan,
                       const ProfileWindow& window,

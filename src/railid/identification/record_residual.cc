@@ -74,13 +74,14 @@ RecordResidual::RecordResidual(const Dataset& dataset,
                          required.limited_by +
                          " grows), so the record has no steady state to fit");
   }
-  // The record itself (and the lead-out) must be covered; the lead-in is
-  // whatever the irregularity allows, up to twice the one the initial
-  // parameters need (a shorter one is reported, not refused: the start of
-  // the record then carries a transient of relative size
+  // The record itself must be covered, up to the leading wheel at the last
+  // sample (the forces are causal; past the profile's end the window holds
+  // the input, which only the taper's kernel sees on the last samples). The
+  // lead-in is whatever the irregularity allows, up to twice the one the
+  // initial parameters need (a shorter one is reported, not refused: the
+  // start of the record then carries a transient of relative size
   // exp(-decay_rate lead_in)).
-  RequireIrregularityCoverage(
-      dataset_, 0.0, "the fit", SynthesisLeadOut(fs, options.oversampling));
+  RequireIrregularityCoverage(dataset_, 0.0, "the fit");
   reference_ = std::make_unique<CoupledModel>(BuildCoupledModel(p));
   const SampledProfile& profile = *dataset_.irregularity;
   const double available =
@@ -98,11 +99,30 @@ RecordResidual::RecordResidual(const Dataset& dataset,
          << std::exp(-required.decay_rate * lead_in_) << " of the response";
     notes_.push_back(note.str());
   }
+  // Say so when the profile ends inside the window's lead-out: the last
+  // samples then see the held extension, not rail (nothing is dropped).
+  const double past_lead =
+      profile.x_end() -
+      (record.x0 + p.v * record.duration() + reference_->L[0]);
+  const double lead_out_m = p.v * SynthesisLeadOut(fs, options.oversampling);
+  if (past_lead < lead_out_m) {
+    std::ostringstream note;
+    note.precision(3);
+    note << "the irregularity ends " << std::max(past_lead, 0.0)
+         << " m past the leading wheel's last position, inside the "
+         << lead_out_m
+         << " m the anti-aliasing taper reaches: past its end the model "
+            "holds r, which changes the last samples of the leading wheels "
+            "(a few per cent of the dynamic force at the last one; "
+            "docs/forced-response.md, \"The end of the record\")";
+    notes_.push_back(note.str());
+  }
   SynthesisOptions synthesis;
   synthesis.sample_rate = fs;
   synthesis.samples = record.size();
   synthesis.lead_in = lead_in_;
   synthesis.oversampling = options.oversampling;
+  synthesis.coverage_end = profile.x_end();
   window_ = std::make_unique<RecordWindow>(
       *reference_,
       [&](double x) { return EvaluateProfile(profile, x); },

@@ -313,7 +313,8 @@ GeneratorInfo ReadGenerator(const json& j, const JsonPath& at) {
                   {"engine", true, "\"exact\" or \"fe\""},
                   {"noise_sigma", true, "noise standard deviation, N"},
                   {"noise_seed", true, "seed of the noise"},
-                  {"irregularity_seed", false, "seed of the irregularity"}});
+                  {"irregularity_seed", false, "seed of the irregularity"},
+                  {"zero_filled_m", false, "lead-in set to r = 0, m"}});
   GeneratorInfo g;
   g.program = ReadStringMember(j, "program", at, "a string (free text)");
   g.engine = ReadStringMember(j, "engine", at, "\"exact\" or \"fe\"");
@@ -326,6 +327,10 @@ GeneratorInfo ReadGenerator(const json& j, const JsonPath& at) {
   g.noise_seed = ReadSeedMember(j, "noise_seed", at);
   if (j.contains("irregularity_seed"))
     g.irregularity_seed = ReadSeedMember(j, "irregularity_seed", at);
+  if (j.contains("zero_filled_m")) {
+    g.zero_filled_m = ReadNumberMember(
+        j, "zero_filled_m", at, {"lead-in", "m", NumberSign::kNonNegative});
+  }
   return g;
 }
 
@@ -433,7 +438,7 @@ Dataset DatasetFromJson(const json& j,
        {"fit", false, "{free, bounds, band_hz}"},
        {"generator",
         false,
-        "{program, engine, noise_sigma, noise_seed, irregularity_seed}"}});
+        "{program, engine, noise_sigma, noise_seed, ...}"}});
   Dataset dataset;
   dataset.file = file;
   if (j.contains("description")) {
@@ -550,6 +555,7 @@ nlohmann::ordered_json DatasetToJson(const Dataset& dataset) {
     block["noise_sigma"] = g.noise_sigma;
     block["noise_seed"] = g.noise_seed;
     if (g.irregularity_seed) block["irregularity_seed"] = *g.irregularity_seed;
+    if (g.zero_filled_m) block["zero_filled_m"] = *g.zero_filled_m;
     out["generator"] = std::move(block);
   }
   return out;

@@ -104,10 +104,8 @@ std::array<double, 2> IrregularitySpan(const CoupledModel& model,
   const double v = model.params.v;
   const double duration =
       static_cast<double>(options.samples - 1) / options.sample_rate;
-  const double lead_out =
-      LeadOutSeconds(options.sample_rate, options.oversampling);
   return {x0 + model.L[3] - v * options.lead_in,
-          x0 + v * (duration + lead_out) + model.L[0]};
+          x0 + v * duration + model.L[0]};
 }
 
 RecordWindow::RecordWindow(const CoupledModel& model,
@@ -138,18 +136,28 @@ RecordWindow::RecordWindow(const CoupledModel& model,
   const std::size_t bins = n_ / 2 + 1;
   std::vector<double> samples(n_);
   // The fast-size padding and the rounding of the lead-in and lead-out to
-  // whole samples must not reach outside IrregularitySpan: there each input
-  // is held at its value at -T_lead (or at the end of the lead-out).
+  // whole samples must not reach before IrregularitySpan or past the
+  // lead-out: there each input is held at its value at -T_lead (or at the
+  // end of the lead-out). Past coverage_end the input is held at
+  // r(coverage_end): the record's forces are causal, so only the taper's
+  // short non-causal kernel sees the extension, on the last samples
+  // (docs/forced-response.md, "The end of the record").
   const double t_first = -options.lead_in;
   const double t_last =
       static_cast<double>(options.samples - 1) / fs + LeadOutSeconds(fs, p);
+  const double x_need = IrregularitySpan(model, x0, options)[1];
+  RAILID_CHECK(options.coverage_end >= x_need - 1e-9 * (1.0 + std::abs(x_need)),
+               "coverage_end " << options.coverage_end
+                               << " m before the leading wheel's last "
+                                  "position "
+                               << x_need << " m");
   for (int j = 0; j < 4; ++j) {
     for (std::size_t k = 0; k < n_; ++k) {
       const double t = std::clamp(
           (static_cast<double>(k) - static_cast<double>(first_)) / fs_internal_,
           t_first,
           t_last);
-      samples[k] = r(x0 + v * t + model.L[j]);
+      samples[k] = r(std::min(x0 + v * t + model.L[j], options.coverage_end));
     }
     input_[j].resize(bins);
     fft.fwd(input_[j].data(), samples.data(), static_cast<Eigen::Index>(n_));

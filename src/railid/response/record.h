@@ -15,8 +15,11 @@
 // from 0.8 f_s/2 to f_s/2 (an anti-aliasing filter: the record is exact below
 // 0.8 of its Nyquist frequency and nothing aliases into it), so the discrete
 // impulse response is smooth and short; a lead-out after the record absorbs
-// the taper kernel's non-causal part. Oversampling (p > 1) only refines how
-// the input r_j(t) is sampled.
+// the taper kernel's non-causal part. The physical forces are causal, so the
+// record needs r only up to the leading wheel at the last sample; past the
+// end of what the caller covers (SynthesisOptions::coverage_end) each input
+// is held at r(coverage_end). Oversampling (p > 1) only refines how the input
+// r_j(t) is sampled.
 #ifndef RAILID_RESPONSE_RECORD_H_
 #define RAILID_RESPONSE_RECORD_H_
 
@@ -67,18 +70,26 @@ struct SynthesisOptions {
   std::size_t samples = 20480;  ///< record length (>= 2)
   double lead_in = 20.0;        ///< T_lead [s] (RequiredLeadIn gives it)
   int oversampling = 2;         ///< p >= 1: internal rate p f_s
+  /// r is read at no position beyond this [m]: where a wheel would pass it
+  /// (in the lead-out after the record) its input is held at
+  /// r(coverage_end). Must be >= IrregularitySpan's end (RAILID_CHECK).
+  /// Infinity: r is read over the whole lead-out.
+  double coverage_end = std::numeric_limits<double>::infinity();
 };
 
 /// Positions the irregularity must cover: [x0 + L_4 - v T_lead,
-/// x0 + v ((n - 1) / f_s + T_out) + L_1] [m] (first, last), T_out the short
-/// lead-out (~0.25 s at 2048 Hz) past the record that keeps the anti-aliasing
-/// taper's non-causal kernel from wrapping onto the last samples.
+/// x0 + v (n - 1) / f_s + L_1] [m], the trailing wheel at the start of the
+/// lead-in to the leading wheel at the last sample. The window also runs a
+/// lead-out T_out past the record (so that the anti-aliasing taper's
+/// non-causal kernel does not wrap onto the last samples); there r is read
+/// up to SynthesisOptions::coverage_end and held beyond it.
 std::array<double, 2> IrregularitySpan(const CoupledModel& model,
                                        double x0,
                                        const SynthesisOptions& options);
 
-/// T_out: how far past the last sample SynthesizeRecord reads the
-/// irregularity, ~50 / (taper width) [s].
+/// T_out: how far past the last sample the window runs, ~50 / (taper
+/// width) [s]. A profile that reaches v T_out past IrregularitySpan's end
+/// gives the record without the held extension.
 double SynthesisLeadOut(double sample_rate, int oversampling);
 
 struct SynthesizedRecord {
@@ -138,7 +149,8 @@ class RecordWindow {
 };
 
 /// Synthesises the record for r(x) [m] (called at x0 + v t + L_j for the
-/// internal times t in [-T_lead, (n-1)/f_s]). Needs v > 0 (RAILID_CHECK).
+/// internal times t in [-T_lead, (n-1)/f_s + T_out], positions clamped to
+/// options.coverage_end). Needs v > 0 (RAILID_CHECK).
 /// Throws InputError("", "/track", ...) where H is not defined (undamped
 /// track).
 SynthesizedRecord SynthesizeRecord(const CoupledModel& model,

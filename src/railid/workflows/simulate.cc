@@ -2,6 +2,7 @@
 // Record synthesis into a dataset (simulate.h).
 #include "railid/workflows/simulate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <variant>
@@ -20,6 +21,39 @@ constexpr double kMaxSamples = 5e7;
 
 double RoundTo(double x, double resolution) {
   return resolution > 0.0 ? std::round(x / resolution) * resolution : x;
+}
+
+// BeforeProfile::kZero: r = 0 on the `before` metres of lead-in in front of
+// the profile, on its grid, stored with the dataset so that it stays
+// self-consistent. The record is then exact for that rail; against the
+// steady state of a longer rail it carries the start-up transient of a run
+// from rest at the profile's first point, which decays like
+// exp(-decay_rate t) (docs/forced-response.md, "Why no start-up transient").
+void ZeroFillBefore(const CoupledModel& model,
+                    double x0,
+                    double before,
+                    const LeadIn& lead_in,
+                    SampledProfile* profile,
+                    SimulationResult* out) {
+  const double available =
+      std::max(0.0, (x0 + model.L[3] - profile->x_start) / model.params.v);
+  const auto m = static_cast<std::size_t>(
+      std::ceil(before / profile->dx * (1.0 - 1e-12)));
+  profile->values.insert(profile->values.begin(), m, 0.0);
+  profile->x_start -= static_cast<double>(m) * profile->dx;
+  out->zero_filled_m = static_cast<double>(m) * profile->dx;
+  std::ostringstream note;
+  note.precision(3);
+  note << "the profile starts " << before
+       << " m after the lead-in does: r = 0 (smooth rail) there, "
+       << out->zero_filled_m << " m zero-filled; the profile gives "
+       << available << " s of the " << lead_in.seconds
+       << " s lead-in, so the first samples carry a start-up transient of "
+          "about exp(-"
+       << lead_in.decay_rate << " x " << available
+       << ") = " << std::exp(-lead_in.decay_rate * available)
+       << " of the response";
+  out->notes.push_back(note.str());
 }
 
 }  // namespace
@@ -129,39 +163,57 @@ SimulationResult Simulate(const Parameters<double>& params,
   fe_options.contact = o.fe_contact;
   fe_options.irregularity_oversampling = o.oversampling;
   if (fe) fe_options.lead_in = FeLeadIn(fe_options, out.lead_in.decay_rate);
-  // Span relative to x0 (both spans are affine in x0).
-  const std::array<double, 2> rel =
+  // Spans relative to x0 (affine in x0). `need` is what a sampled profile
+  // must cover: the trailing wheel at the start of the lead-in to the
+  // leading wheel at the last sample (the forces are causal; past a
+  // profile's end the engines see each input held at r(x_end)). `read`
+  // adds the engine's lead-out; a generated profile reaches through it, so
+  // that its record needs no extension.
+  const std::array<double, 2> exact_need =
+      IrregularitySpan(model, 0.0, synthesis);
+  const double duration =
+      static_cast<double>(synthesis.samples - 1) / o.sample_rate;
+  const std::array<double, 2> read =
       fe ? FeIrregularitySpan(params, 0.0, fe_options, fe_options.lead_in)
-         : IrregularitySpan(model, 0.0, synthesis);
+         : std::array<double, 2>{
+               exact_need[0],
+               v * (duration +
+                    SynthesisLeadOut(o.sample_rate, o.oversampling)) +
+                   model.L[0]};
+  const std::array<double, 2> need = {read[0], exact_need[1]};
   SampledProfile profile;
   double x0 = 0.0;
   if (const auto* sampled = std::get_if<SampledProfile>(&irregularity)) {
     profile = *sampled;
-    x0 = o.x0 ? *o.x0 : profile.x_start - rel[0];
-    const double lo = x0 + rel[0], hi = x0 + rel[1];
+    x0 = o.x0 ? *o.x0 : profile.x_start - need[0];
+    const double lo = x0 + need[0], hi = x0 + need[1];
     const double before = profile.x_start - lo, after = hi - profile.x_end();
-    if (before > 0.0 || after > 0.0) {
+    const bool refuse_before =
+        before > 0.0 && o.before == BeforeProfile::kRefuse;
+    if (refuse_before || after > 0.0) {
       std::string what = "the profile covers [" +
                          FormatMetres(profile.x_start) + ", " +
                          FormatMetres(profile.x_end()) +
                          "] but the record and its lead-in need [" +
                          FormatMetres(lo) + ", " + FormatMetres(hi) + "]:";
-      if (before > 0.0)
+      if (refuse_before)
         what += " " + FormatMetres(before) + " missing at the start";
       if (after > 0.0)
         what += " " + FormatMetres(after) + " missing at the end";
       throw InputError(irregularity_file, "/values", what);
     }
+    if (before > 0.0)
+      ZeroFillBefore(model, x0, before, out.lead_in, &profile, &out);
   } else {
     const auto& spec = std::get<IrregularitySpec>(irregularity);
-    x0 = o.x0 ? *o.x0 : -rel[0];
+    x0 = o.x0 ? *o.x0 : -read[0];
     const double dx = std::isnan(o.profile_dx)
                           ? v / (o.oversampling * o.sample_rate)
                           : o.profile_dx;
     // The grid is anchored at x = 0 (multiples of dx) and brackets the span.
-    const double lo = std::floor((x0 + rel[0]) / dx) * dx;
+    const double lo = std::floor((x0 + read[0]) / dx) * dx;
     const std::size_t n =
-        static_cast<std::size_t>(std::ceil((x0 + rel[1] - lo) / dx)) + 1;
+        static_cast<std::size_t>(std::ceil((x0 + read[1] - lo) / dx)) + 1;
     if (n > 2e8) {
       throw InputError("",
                        "profile_dx",
@@ -171,9 +223,13 @@ SimulationResult Simulate(const Parameters<double>& params,
     profile = SampleIrregularity(spec, lo, dx, n, &out.notes);
     for (double& r : profile.values) r = RoundTo(r, o.profile_resolution);
   }
-  out.span = {x0 + rel[0], x0 + rel[1]};
+  out.span = {x0 + read[0], std::min(x0 + read[1], profile.x_end())};
 
-  const auto r = [&](double x) { return EvaluateProfile(profile, x); };
+  // Held past the profile's end (the FE engine reads its lead-out too).
+  const auto r = [&](double x) {
+    return EvaluateProfile(profile, std::min(x, profile.x_end()));
+  };
+  synthesis.coverage_end = profile.x_end();
   std::array<std::vector<double>, 4> forces;
   if (fe) {
     const FeSupport support =
@@ -220,6 +276,7 @@ SimulationResult Simulate(const Parameters<double>& params,
   generator.noise_seed = o.noise_seed;
   if (const auto* spec = std::get_if<IrregularitySpec>(&irregularity))
     generator.irregularity_seed = spec->seed;
+  if (out.zero_filled_m > 0.0) generator.zero_filled_m = out.zero_filled_m;
   d.generator = generator;
   const std::vector<std::string> truth =
       o.truth.empty() ? DefaultFreeParameters() : o.truth;

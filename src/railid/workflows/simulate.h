@@ -30,6 +30,13 @@ enum class SimulationEngine {
   kFe,     ///< finite-element track, time domain (fe/fe_record.h)
 };
 
+/// What the rail is before a sampled profile's first point when the lead-in
+/// reaches behind it.
+enum class BeforeProfile {
+  kZero,    ///< r = 0 (smooth rail), as a time-domain run from rest sees it
+  kRefuse,  ///< InputError naming the shortfall in metres
+};
+
 /// Options of Simulate. Validate() names a bad option by its field
 /// (InputError::where() == "sample_rate"); the command line maps fields to
 /// its flags.
@@ -53,6 +60,8 @@ struct SimulateOptions {
   /// (used when > 0; then noise_sigma must be 0).
   double noise_relative = 0.0;
   uint64_t noise_seed = 1;          ///< seed of the noise (AddGaussianNoise)
+  /// A sampled profile that starts after the lead-in does (an explicit x0).
+  BeforeProfile before = BeforeProfile::kZero;
   int oversampling = 2;             ///< SynthesisOptions::oversampling
   double lead_in_tolerance = 1e-8;  ///< RequiredLeadIn tolerance
   /// Grid of a generated profile [m]; NaN: v / (oversampling f_s), one
@@ -85,6 +94,8 @@ struct SimulationResult {
   double dynamic_rms = 0.0;        ///< rms of the noise-free dynamic force [N]
   double noise_sigma = 0.0;        ///< noise actually added [N]
   std::array<double, 2> span;      ///< irregularity positions used [m]
+  /// Lead-in metres set to r = 0 before a sampled profile (BeforeProfile).
+  double zero_filled_m = 0.0;
   std::vector<std::string> notes;  ///< for the user (stderr)
   /// FE engine: the run's account (its force arrays are left empty).
   std::optional<FeRecord> fe;
@@ -93,10 +104,12 @@ struct SimulationResult {
 /// Validates the options (SimulateOptions::Validate; a generated profile
 /// needing more than 2e8 points: InputError at "profile_dx"),
 /// requires v > 0 and a stable system (InputError at "/v" of params_file),
-/// checks that a sampled profile covers the span (InputError at
-/// `irregularity_file` "/values" naming the shortfall in metres), and
-/// synthesises the record. The FE engine's span is shorter: its lead-in is
-/// FeLeadIn (static start, tolerance 1e-3) instead of RequiredLeadIn's.
+/// checks that a sampled profile covers the span from the lead-in's start
+/// (or fills it with r = 0: options.before) to the leading wheel at the last
+/// sample (InputError at `irregularity_file` "/values" naming the shortfall
+/// in metres), and synthesises the record. The FE engine's span is shorter:
+/// its lead-in is FeLeadIn (static start, tolerance 1e-3) instead of
+/// RequiredLeadIn's.
 SimulationResult Simulate(const Parameters<double>& params,
                           const std::string& params_file,
                           const IrregularityInput& irregularity,
