@@ -72,6 +72,14 @@ void Run(const Options& a) {
         dataset.params.v);
   }
   const FitSummary s = WithFitFlags([&] { return Fit(dataset, o); });
+  // Even with -q: the estimate rests on a model outside its validity (the
+  // same sentence is a note of the result).
+  if (s.quality.min_contact.force < 0.0) {
+    for (const std::string& note : s.notes) {
+      if (note.find("is tensile") != std::string::npos)
+        std::cerr << "identify fit: warning: " << note << "\n";
+    }
+  }
   if (!a.plot_dir.empty()) std::filesystem::create_directories(a.plot_dir);
   const nlohmann::ordered_json result = FitSummaryToJson(s, dataset);
   WriteResult(result.dump(2) + "\n", a.out_path);

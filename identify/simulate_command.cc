@@ -45,6 +45,7 @@ struct Options {
   std::vector<double> band;
   std::string out_path;
   std::string before = "zero";
+  bool strict = false;
   bool quiet = false;
 };
 
@@ -221,6 +222,26 @@ void Run(const Options& a) {
   const SimulationResult r = SimulateNamingFlags(
       p, a.params_path, irregularity, a.irregularity_path, o);
   const Dataset& d = r.dataset;
+  if (r.min_contact.force < 0.0) {
+    char what[320];
+    std::snprintf(what,
+                  sizeof what,
+                  "the record is tensile: wheel %d pulls on the rail with "
+                  "%.4g kN at t = %.6g s (x0 + v t = %.6g m); the linear "
+                  "Hertz contact is invalid there (a real wheel lifts off)",
+                  r.min_contact.wheel,
+                  -r.min_contact.force / 1e3,
+                  r.min_contact.t,
+                  d.record.x0 + p.v * r.min_contact.t);
+    if (a.strict)
+      throw InputError("",
+                       "--strict",
+                       std::string(what) +
+                           "; expected a compressive record (lower the "
+                           "irregularity or the speed, or drop --strict)");
+    // Printed even with --quiet: the dataset is outside the model's validity.
+    std::cerr << "identify simulate: warning: " << what << "\n";
+  }
   if (!a.quiet) {
     for (const std::string& note : r.notes)
       std::cerr << "identify simulate: note: " << note << "\n";
@@ -279,11 +300,15 @@ void Run(const Options& a) {
     } else {
       std::fprintf(stderr,
                    "  FFT window %zu samples, %d exact evaluations of H(f); "
-                   "dynamic force rms %.6g N, noise sigma %.6g N\n",
+                   "dynamic force rms %.6g N, noise sigma %.6g N; smallest "
+                   "contact force %.6g N (wheel %d, t = %.6g s)\n",
                    r.fft_size,
                    r.frf_evaluations,
                    r.dynamic_rms,
-                   r.noise_sigma);
+                   r.noise_sigma,
+                   r.min_contact.force,
+                   r.min_contact.wheel,
+                   r.min_contact.t);
     }
   }
   WriteResult(DatasetToJson(d).dump() + "\n", a.out_path);
@@ -374,7 +399,12 @@ void AddSimulateCommand(CLI::App& app) {
                   "(r = 0 there, as a run from rest sees it; a note gives the "
                   "transient) or refuse")
       ->capture_default_str();
-  cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
+  cmd->add_flag("--strict",
+                a->strict,
+                "Refuse (exit code 2) a record with a tensile contact force");
+  cmd->add_flag("-q,--quiet",
+                a->quiet,
+                "Nothing on stderr but errors and warnings");
   cmd->callback([a]() { Run(*a); });
 }
 

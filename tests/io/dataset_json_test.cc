@@ -78,7 +78,9 @@ Dataset FullDataset() {
   d.fit = FitSettings{{"sH", "s", "k"},
                       {{"s", {1e7, 1e9}}, {"sH", {1e8, 1e10}}},
                       std::array<double, 2>{2.0, 80.0}};
-  d.generator = GeneratorInfo{"identify simulate", "fe", 150.0, 11, 3, 12.5};
+  d.generator =
+      GeneratorInfo{"identify simulate", "fe", 150.0, 11, 3, 12.5,
+                    ContactMinimum{-2.2e4, 2, 5.11083984375}};
   return d;
 }
 
@@ -133,6 +135,16 @@ void ExpectSameDataset(const Dataset& a, const Dataset& b) {
     EXPECT_EQ(a.generator->noise_seed, b.generator->noise_seed);
     EXPECT_EQ(a.generator->irregularity_seed, b.generator->irregularity_seed);
     EXPECT_EQ(a.generator->zero_filled_m, b.generator->zero_filled_m);
+    ASSERT_EQ(a.generator->tensile_contact.has_value(),
+              b.generator->tensile_contact.has_value());
+    if (a.generator->tensile_contact) {
+      EXPECT_EQ(a.generator->tensile_contact->force,
+                b.generator->tensile_contact->force);
+      EXPECT_EQ(a.generator->tensile_contact->wheel,
+                b.generator->tensile_contact->wheel);
+      EXPECT_EQ(a.generator->tensile_contact->t,
+                b.generator->tensile_contact->t);
+    }
   }
 }
 
@@ -454,6 +466,19 @@ TEST(DatasetFromJson, EveryErrorPathNamesPointerValueAndUnit) {
        -1,
        "/generator/zero_filled_m",
        {"-1", "non-negative number in m"}},
+      {"/generator/tensile_contact/force",
+       5,
+       "/generator/tensile_contact/force",
+       {"5 N is not tensile", "< 0 N"}},
+      {"/generator/tensile_contact/wheel",
+       5,
+       "/generator/tensile_contact/wheel",
+       {"wheelset number 1..4"}},
+      {"/generator/tensile_contact/t",
+       {},
+       "/generator/tensile_contact/t",
+       {"missing key \"t\""},
+       true},
   };
   for (const BadCase& c : cases) {
     SCOPED_TRACE(c.pointer + " = " + c.value.dump());

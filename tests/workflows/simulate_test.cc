@@ -390,5 +390,39 @@ TEST(BundledDatasets, LoadWithTheirTruthAndFitBlocks) {
   EXPECT_GE(count, 6);
 }
 
+// The linear contact is valid only where the wheel presses on the rail.
+// Every bundled record is compressive by more than 5 noise sigmas unless its
+// generator block marks it tensile, and a mark agrees with the stored
+// samples to 5 sigmas (the marker is of the noise-free record).
+TEST(BundledDatasets, CompressiveUnlessMarkedTensile) {
+  int tensile = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           RAILID_SOURCE_DIR "/datasets/synthetic")) {
+    if (entry.path().extension() != ".json") continue;
+    const Dataset d = LoadDatasetFile(entry.path().string());
+    ASSERT_TRUE(d.generator.has_value()) << entry.path();
+    const double sigma = d.generator->noise_sigma;
+    double smallest = 1e300;
+    for (const auto& channel : d.record.contact_force)
+      for (double f : channel) smallest = std::min(smallest, f);
+    const auto& mark = d.generator->tensile_contact;
+    if (!mark) {
+      EXPECT_GT(smallest, 5.0 * sigma) << entry.path();
+      continue;
+    }
+    ++tensile;
+    EXPECT_LT(smallest, 0.0) << entry.path();
+    const auto n = static_cast<std::size_t>(
+        std::llround(mark->t * d.record.sample_rate));
+    EXPECT_NEAR(d.record.contact_force[mark->wheel - 1][n],
+                mark->force,
+                5.0 * sigma + 1e-3)
+        << entry.path();
+    EXPECT_NEAR(smallest, mark->force, 5.0 * sigma + 1e-3) << entry.path();
+  }
+  // The two German-high ballasted records (docs/dataset-format.md).
+  EXPECT_EQ(tensile, 2);
+}
+
 }  // namespace
 }  // namespace railid

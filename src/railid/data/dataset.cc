@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "railid/core/check.h"
@@ -69,6 +70,23 @@ void RequireIrregularityCoverage(const Dataset& dataset,
           ", " + FormatNumber(x_end) + "] m, but " + purpose +
           " needs the wheel positions x0 + v t + L_i for " + times +
           ", x = " + span + ": it is " + shortfall);
+}
+
+ContactMinimum SmallestContactForce(
+    const std::array<std::vector<double>, 4>& contact_force,
+    double sample_rate) {
+  ContactMinimum out;
+  out.force = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    for (std::size_t n = 0; n < contact_force[i].size(); ++n) {
+      if (contact_force[i][n] < out.force) {
+        out.force = contact_force[i][n];
+        out.wheel = i + 1;
+        out.t = static_cast<double>(n) / sample_rate;
+      }
+    }
+  }
+  return out;
 }
 
 std::string DescribeDatasetCapabilities(const Dataset& dataset) {

@@ -40,6 +40,20 @@ struct FitSettings {
   std::optional<std::array<double, 2>> band_hz;  ///< [f_lo, f_hi], 0 <= lo < hi
 };
 
+/// Where the contact force of a record is smallest.
+struct ContactMinimum {
+  double force = 0.0;  ///< [N], compression positive
+  int wheel = 1;       ///< 1..4 (1 leading)
+  double t = 0.0;      ///< time of the sample, n / sample_rate [s]
+};
+
+/// The smallest sample over the four wheels (the first one on ties).
+/// Negative: the wheel pulls on the rail, which the linear contact spring
+/// allows and a real contact does not (it lifts off).
+ContactMinimum SmallestContactForce(
+    const std::array<std::vector<double>, 4>& contact_force,
+    double sample_rate);
+
 /// The optional "generator" block of a synthetic dataset: what made it,
 /// with every seed, so that anyone can make the same record again.
 struct GeneratorInfo {
@@ -52,6 +66,9 @@ struct GeneratorInfo {
   /// Metres of lead-in before a sampled profile taken as r = 0 (absent:
   /// none).
   std::optional<double> zero_filled_m;
+  /// The noise-free record's smallest contact force where it is tensile
+  /// (absent: compressive throughout).
+  std::optional<ContactMinimum> tensile_contact;
 };
 
 struct Dataset {

@@ -200,6 +200,20 @@ void AssessQuality(const Dataset& dataset,
       difference[k] = measured[k] - model[i][k];
     quality.nrmse_time[i] = Rms(difference, 0.0) / Rms(measured, mean);
   }
+  quality.min_contact =
+      SmallestContactForce(model, dataset.record.sample_rate);
+  if (quality.min_contact.force < 0.0) {
+    char note[256];
+    std::snprintf(note,
+                  sizeof note,
+                  "the model record at the estimate is tensile: wheel %d at "
+                  "t = %.6g s, %.4g kN; the linear Hertz contact pulls the "
+                  "wheel onto the rail there, where a real wheel lifts off",
+                  quality.min_contact.wheel,
+                  quality.min_contact.t,
+                  quality.min_contact.force / 1e3);
+    out->notes.push_back(note);
+  }
 }
 
 }  // namespace

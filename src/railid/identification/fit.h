@@ -115,6 +115,9 @@ struct FitQuality {
   ResidualDiagnostics model_check;
   /// Modelled total forces at the estimate, full band [N] (for plots).
   std::array<std::vector<double>, 4> model_record;
+  /// Its smallest sample; < 0 (tensile, a note says so): the linear contact
+  /// is outside its validity there.
+  ContactMinimum min_contact;
 };
 
 struct FitSummary {

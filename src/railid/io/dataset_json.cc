@@ -314,7 +314,8 @@ GeneratorInfo ReadGenerator(const json& j, const JsonPath& at) {
                   {"noise_sigma", true, "noise standard deviation, N"},
                   {"noise_seed", true, "seed of the noise"},
                   {"irregularity_seed", false, "seed of the irregularity"},
-                  {"zero_filled_m", false, "lead-in set to r = 0, m"}});
+                  {"zero_filled_m", false, "lead-in set to r = 0, m"},
+                  {"tensile_contact", false, "{force [N], wheel, t [s]}"}});
   GeneratorInfo g;
   g.program = ReadStringMember(j, "program", at, "a string (free text)");
   g.engine = ReadStringMember(j, "engine", at, "\"exact\" or \"fe\"");
@@ -330,6 +331,30 @@ GeneratorInfo ReadGenerator(const json& j, const JsonPath& at) {
   if (j.contains("zero_filled_m")) {
     g.zero_filled_m = ReadNumberMember(
         j, "zero_filled_m", at, {"lead-in", "m", NumberSign::kNonNegative});
+  }
+  if (j.contains("tensile_contact")) {
+    const JsonPath where = at.Child("tensile_contact");
+    const json& t = j.at("tensile_contact");
+    ReadObjectKeys(t,
+                   where,
+                   "the tensile-contact block",
+                   {{"force", true, "smallest contact force, N (< 0)"},
+                    {"wheel", true, "wheelset 1..4"},
+                    {"t", true, "time of the sample, s"}});
+    ContactMinimum c;
+    c.force = ReadNumberMember(t, "force", where, {"contact force", "N"});
+    if (!(c.force < 0.0))
+      where.Child("force").Fail(FormatNumber(c.force) +
+                                " N is not tensile: expected a force < 0 N");
+    const json& wheel = t.at("wheel");
+    if (!wheel.is_number_integer() || wheel.get<int64_t>() < 1 ||
+        wheel.get<int64_t>() > 4)
+      where.Child("wheel").Fail(DescribeJsonValue(wheel) +
+                                ": expected a wheelset number 1..4");
+    c.wheel = wheel.get<int>();
+    c.t = ReadNumberMember(
+        t, "t", where, {"sample time", "s", NumberSign::kNonNegative});
+    g.tensile_contact = c;
   }
   return g;
 }
@@ -556,6 +581,9 @@ nlohmann::ordered_json DatasetToJson(const Dataset& dataset) {
     block["noise_seed"] = g.noise_seed;
     if (g.irregularity_seed) block["irregularity_seed"] = *g.irregularity_seed;
     if (g.zero_filled_m) block["zero_filled_m"] = *g.zero_filled_m;
+    if (const auto& c = g.tensile_contact)
+      block["tensile_contact"] = {
+          {"force", c->force}, {"wheel", c->wheel}, {"t", c->t}};
     out["generator"] = std::move(block);
   }
   return out;

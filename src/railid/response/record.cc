@@ -255,6 +255,7 @@ SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
     for (std::size_t m = 0; m < options.samples; ++m)
       out.contact_force[i][m] = out.static_force[i] + out.dynamic_force[i][m];
   }
+  out.min_contact = SmallestContactForce(out.contact_force, out.sample_rate);
   return out;
 }
 

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "railid/coupled/characteristic.h"
+#include "railid/data/dataset.h"
 #include "railid/params/parameters.h"
 
 namespace railid {
@@ -102,6 +103,8 @@ struct SynthesizedRecord {
   std::array<std::vector<double>, 4> contact_force;
   std::size_t fft_size = 0;  ///< internal window length
   int frf_evaluations = 0;   ///< exact evaluations of H
+  /// Smallest contact_force sample; < 0 where the linear contact is invalid.
+  ContactMinimum min_contact;
 };
 
 /// FFT plans and buffers reused across RecordWindow::Apply calls (kissfft

@@ -255,6 +255,8 @@ SimulationResult Simulate(const Parameters<double>& params,
     out.dynamic_rms = RecordRms(rec.dynamic_force);
     forces = rec.contact_force;
   }
+  // Of the noise-free record: the physics, not the noise.
+  out.min_contact = SmallestContactForce(forces, o.sample_rate);
   out.noise_sigma = o.noise_relative > 0.0 ? o.noise_relative * out.dynamic_rms
                                            : o.noise_sigma;
   if (out.noise_sigma > 0.0)
@@ -277,6 +279,7 @@ SimulationResult Simulate(const Parameters<double>& params,
   if (const auto* spec = std::get_if<IrregularitySpec>(&irregularity))
     generator.irregularity_seed = spec->seed;
   if (out.zero_filled_m > 0.0) generator.zero_filled_m = out.zero_filled_m;
+  if (out.min_contact.force < 0.0) generator.tensile_contact = out.min_contact;
   d.generator = generator;
   const std::vector<std::string> truth =
       o.truth.empty() ? DefaultFreeParameters() : o.truth;

@@ -96,6 +96,10 @@ struct SimulationResult {
   std::array<double, 2> span;      ///< irregularity positions used [m]
   /// Lead-in metres set to r = 0 before a sampled profile (BeforeProfile).
   double zero_filled_m = 0.0;
+  /// Smallest contact force of the noise-free record (both engines); < 0:
+  /// tensile, where the linear contact is invalid (the dataset's generator
+  /// block then says so: GeneratorInfo::tensile_contact).
+  ContactMinimum min_contact;
   std::vector<std::string> notes;  ///< for the user (stderr)
   /// FE engine: the run's account (its force arrays are left empty).
   std::optional<FeRecord> fe;
