@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Dataset files (railid-dataset/1): exact round trip, optional blocks, the
-// coverage rule, and every class of bad input rejected at the right JSON
-// pointer with the value and the unit.
+// Dataset files (railid-dataset/1): exact round trip, optional blocks and
+// every class of bad input rejected at the right JSON pointer with the value
+// and the unit. The coverage rule: coverage_test.cc.
 
 // GCC 12 raises false -Warray-bounds inside nlohmann::json's constructors
 // when JSON_DIAGNOSTICS is on; tests build many json literals.
@@ -17,6 +17,7 @@
 #include <string>
 #include <vector>
 
+#include "io/dataset_fixtures.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/io/json_input.h"
@@ -27,65 +28,19 @@ namespace railid {
 namespace {
 
 using nlohmann::json;
+using ::railid::testing::AsInput;
 using ::railid::testing::CatchInputError;
+using ::railid::testing::FullDataset;
+using ::railid::testing::kManchester;
+using ::railid::testing::kSampleRate;
+using ::railid::testing::kSamples;
+using ::railid::testing::kX0;
+using ::railid::testing::MinimalDataset;
+using ::railid::testing::Number;
+using ::railid::testing::Profile;
 using ::railid::testing::TempDir;
 using ::testing::AllOf;
 using ::testing::HasSubstr;
-
-const std::string kManchester = std::string(RAILID_SOURCE_DIR) +
-                                "/datasets/params/manchester_ballasted.json";
-
-constexpr double kSampleRate = 200.0;  // [Hz]
-constexpr std::size_t kSamples = 101;  // duration 0.5 s
-constexpr double kX0 = 5.0;            // [m]
-
-std::string Number(double x) {
-  char buffer[32];
-  std::snprintf(buffer, sizeof buffer, "%.6g", x);
-  return buffer;
-}
-
-// Manchester (v = 50 m/s, L = +-10.78, +-8.22 m): the wheels span
-// [5 - 10.78, 5 + 25 + 10.78] = [-5.78, 40.78] m over the record.
-Dataset MinimalDataset() {
-  Dataset d;
-  d.params = LoadParametersFile(kManchester);
-  d.record.sample_rate = kSampleRate;
-  d.record.x0 = kX0;
-  for (std::size_t i = 0; i < 4; ++i) {
-    for (std::size_t n = 0; n < kSamples; ++n) {
-      const double t = static_cast<double>(n) / kSampleRate;
-      d.record.contact_force[i].push_back(
-          8.9e4 + 3e3 * std::sin(2.0 * M_PI * 17.0 * t + 0.3 * i));
-    }
-  }
-  return d;
-}
-
-SampledProfile Profile(double x_start, double dx, std::size_t n) {
-  SampledProfile profile{x_start, dx, {}};
-  for (std::size_t j = 0; j < n; ++j) {
-    profile.values.push_back(1e-3 * std::cos(0.7 * static_cast<double>(j)));
-  }
-  return profile;
-}
-
-Dataset FullDataset() {
-  Dataset d = MinimalDataset();
-  d.description = "synthetic: Manchester coach, \"harmonic\" profile";
-  d.irregularity = Profile(-10.0, 0.25, 221);  // [-10, 45] m
-  d.truth = {{"s", 9.4e7}, {"k", 53000.0}, {"sH", 2.22e9}};
-  d.fit = FitSettings{{"sH", "s", "k"},
-                      {{"s", {1e7, 1e9}}, {"sH", {1e8, 1e10}}},
-                      std::array<double, 2>{2.0, 80.0}};
-  d.generator =
-      GeneratorInfo{"identify simulate", "fe", 150.0, 11, 3, 12.5,
-                    ContactMinimum{-2.2e4, 2, 5.11083984375}};
-  return d;
-}
-
-// The dataset text of `d`, parsed back as a loader input.
-json AsInput(const Dataset& d) { return json::parse(DatasetToJson(d).dump()); }
 
 // The InputError of FullDataset() with `pointer` set to `value`.
 InputError ErrorWith(const std::string& pointer, const json& value) {
@@ -521,105 +476,6 @@ TEST(LoadDatasetFile, OverflowingNumbersNameTheFieldAndUnit) {
     EXPECT_EQ(e.where(), c.where);
     EXPECT_THAT(e.detail(), AllOf(HasSubstr("1e999"), HasSubstr(c.unit)));
   }
-}
-
-// The coverage rule, with the wheel span computed here from the parameter
-// values rather than with Derive().
-struct Span {
-  double lo, hi;
-};
-Span WheelSpan(const Dataset& d, double lead_in) {
-  const auto& l = d.params.vehicle.l;
-  const double l_1 = l[4] + (l[0] + l[1]) / 2.0;   // leading wheel
-  const double l_4 = -l[5] - (l[2] + l[3]) / 2.0;  // trailing wheel
-  const double duration =
-      static_cast<double>(d.record.size() - 1) / d.record.sample_rate;
-  return {d.record.x0 - d.params.v * lead_in + l_4,
-          d.record.x0 + d.params.v * duration + l_1};
-}
-
-TEST(RequireIrregularityCoverage, ShortfallAtTheStart) {
-  Dataset d = FullDataset();
-  d.file = "c.json";
-  const Span need = WheelSpan(d, 0.0);
-  EXPECT_NEAR(need.lo, -5.78, 1e-12);
-  EXPECT_NEAR(need.hi, 40.78, 1e-12);
-  d.irregularity = Profile(-3.0, 0.25, 221);  // [-3, 52] m
-  const double expected = -3.0 - need.lo;     // 2.78 m
-  const InputError e = CatchInputError(
-      [&] { RequireIrregularityCoverage(d, 0.0, "record synthesis"); });
-  EXPECT_EQ(e.file(), "c.json");
-  EXPECT_EQ(e.where(), "/irregularity");
-  EXPECT_THAT(e.detail(),
-              AllOf(HasSubstr(Number(expected) + " m short at the start"),
-                    HasSubstr("covers x = [-3, 52] m"),
-                    HasSubstr("record synthesis"),
-                    ::testing::Not(HasSubstr("at the end"))));
-  // The loader applies the same rule (no lead-in).
-  const InputError load =
-      CatchInputError([&] { DatasetFromJson(AsInput(d), "c.json"); });
-  EXPECT_EQ(load.where(), "/irregularity");
-  EXPECT_THAT(load.detail(), HasSubstr(Number(expected) + " m short"));
-}
-
-TEST(RequireIrregularityCoverage, LeadInShortfallAtBothEnds) {
-  Dataset d = FullDataset();
-  constexpr double kLeadIn = 0.4;              // [s]: 20 m at 50 m/s
-  d.irregularity = Profile(-10.0, 0.25, 201);  // [-10, 40] m
-  const Span need = WheelSpan(d, kLeadIn);
-  const double short_start = -10.0 - need.lo;  // 15.78 m
-  const double short_end = need.hi - 40.0;     // 0.78 m
-  EXPECT_NEAR(short_start, 15.78, 1e-12);
-  const InputError e = CatchInputError(
-      [&] { RequireIrregularityCoverage(d, kLeadIn, "record synthesis"); });
-  EXPECT_EQ(e.where(), "/irregularity");
-  EXPECT_THAT(
-      e.detail(),
-      AllOf(HasSubstr(Number(short_start) + " m short at the start and " +
-                      Number(short_end) + " m short at the end"),
-            HasSubstr("t in [-0.4, 0.5] s"),
-            HasSubstr("x = [" + Number(need.lo) + ", " + Number(need.hi) +
-                      "] m")));
-}
-
-TEST(RequireIrregularityCoverage, ExactCoveragePasses) {
-  Dataset d = FullDataset();
-  constexpr double kLeadIn = 0.25;
-  const Span need = WheelSpan(d, kLeadIn);
-  const double dx = 0.01;
-  const auto n =
-      static_cast<std::size_t>(std::ceil((need.hi - need.lo) / dx)) + 1;
-  d.irregularity = Profile(need.lo, dx, n);
-  EXPECT_NO_THROW(RequireIrregularityCoverage(d, kLeadIn, "record synthesis"));
-  // One grid point less is 'short at the end'.
-  d.irregularity->values.resize(n - 1);
-  EXPECT_THAT(CatchInputError([&] {
-                RequireIrregularityCoverage(d, kLeadIn, "x");
-              }).detail(),
-              HasSubstr("m short at the end"));
-}
-
-TEST(RequireIrregularityCoverage, StationaryVehicleNeedsOnlyTheWheelPoints) {
-  Dataset d = FullDataset();
-  d.params.v = 0.0;
-  d.irregularity = Profile(kX0 - 10.78, 21.56 / 100.0, 101);
-  EXPECT_NO_THROW(RequireIrregularityCoverage(d, 5.0, "record synthesis"));
-}
-
-TEST(RequireIrregularityCoverage, MissingIrregularityNamesThePurpose) {
-  Dataset d = MinimalDataset();
-  d.file = "m.json";
-  const Span need = WheelSpan(d, 1.0);
-  const InputError e = CatchInputError([&] {
-    RequireIrregularityCoverage(d, 1.0, "the frequency-response fit");
-  });
-  EXPECT_EQ(e.file(), "m.json");
-  EXPECT_EQ(e.where(), "/irregularity");
-  EXPECT_THAT(e.detail(),
-              AllOf(HasSubstr("the frequency-response fit needs the rail "
-                              "irregularity"),
-                    HasSubstr("x = [" + Number(need.lo) + ", " +
-                              Number(need.hi) + "] m")));
 }
 
 }  // namespace
