@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "railid/core/check.h"
@@ -14,15 +15,13 @@ namespace {
 
 // The span [lo, hi] of the wheel positions x0 + v t + L_i, t in [-lead_in,
 // duration].
-std::array<double, 2> WheelSpan(const Dataset& dataset,
-                                double lead_in,
-                                double lead_out) {
+std::array<double, 2> WheelSpan(const Dataset& dataset, double lead_in) {
   const DerivedQuantities<double> d = Derive(dataset.params);
   const auto [l_min, l_max] = std::minmax_element(d.L.begin(), d.L.end());
   const double v = dataset.params.v;
   const double x0 = dataset.record.x0;
   return {x0 - v * lead_in + *l_min,
-          x0 + v * (dataset.record.duration() + lead_out) + *l_max};
+          x0 + v * dataset.record.duration() + *l_max};
 }
 
 }  // namespace
@@ -34,16 +33,13 @@ double ForceRecord::duration() const {
 
 void RequireIrregularityCoverage(const Dataset& dataset,
                                  double lead_in,
-                                 const std::string& purpose,
-                                 double lead_out) {
+                                 const std::string& purpose) {
   RAILID_CHECK(std::isfinite(lead_in) && lead_in >= 0.0,
                "lead_in = " << lead_in);
-  RAILID_CHECK(std::isfinite(lead_out) && lead_out >= 0.0,
-               "lead_out = " << lead_out);
   const JsonPath at{dataset.file, "/irregularity"};
-  const auto [need_lo, need_hi] = WheelSpan(dataset, lead_in, lead_out);
+  const auto [need_lo, need_hi] = WheelSpan(dataset, lead_in);
   const std::string times = "t in [" + FormatNumber(0.0 - lead_in) + ", " +
-                            FormatNumber(dataset.record.duration() + lead_out) +
+                            FormatNumber(dataset.record.duration()) +
                             "] s";
   const std::string span =
       "[" + FormatNumber(need_lo) + ", " + FormatNumber(need_hi) + "] m";
@@ -74,6 +70,23 @@ void RequireIrregularityCoverage(const Dataset& dataset,
           ", " + FormatNumber(x_end) + "] m, but " + purpose +
           " needs the wheel positions x0 + v t + L_i for " + times +
           ", x = " + span + ": it is " + shortfall);
+}
+
+ContactMinimum SmallestContactForce(
+    const std::array<std::vector<double>, 4>& contact_force,
+    double sample_rate) {
+  ContactMinimum out;
+  out.force = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < 4; ++i) {
+    for (std::size_t n = 0; n < contact_force[i].size(); ++n) {
+      if (contact_force[i][n] < out.force) {
+        out.force = contact_force[i][n];
+        out.wheel = i + 1;
+        out.t = static_cast<double>(n) / sample_rate;
+      }
+    }
+  }
+  return out;
 }
 
 std::string DescribeDatasetCapabilities(const Dataset& dataset) {

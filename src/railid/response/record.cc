@@ -103,10 +103,8 @@ std::array<double, 2> IrregularitySpan(const CoupledModel& model,
   const double v = model.params.v;
   const double duration =
       static_cast<double>(options.samples - 1) / options.sample_rate;
-  const double lead_out =
-      LeadOutSeconds(options.sample_rate, options.oversampling);
   return {x0 + model.L[3] - v * options.lead_in,
-          x0 + v * (duration + lead_out) + model.L[0]};
+          x0 + v * duration + model.L[0]};
 }
 
 RecordWindow::RecordWindow(const CoupledModel& model,
@@ -133,13 +131,26 @@ RecordWindow::RecordWindow(const CoupledModel& model,
   taper_band_ = TaperBand(fs, p);
 
   // The fast-size padding and the rounding of the lead-in and lead-out to
-  // whole samples must not reach outside IrregularitySpan: there each input
-  // is held at its value at -T_lead (or at the end of the lead-out).
+  // whole samples must not reach before IrregularitySpan or past the
+  // lead-out: there each input is held at its value at -T_lead (or at the
+  // end of the lead-out). Past coverage_end the input is held at
+  // r(coverage_end): the record's forces are causal, so only the taper's
+  // short non-causal kernel sees the extension, on the last samples
+  // (docs/forced-response.md, "The end of the record").
   time_range_ = {-options.lead_in,
                  static_cast<double>(options.samples - 1) / fs +
                      LeadOutSeconds(fs, p)};
+  const double x_need = IrregularitySpan(model, x0, options)[1];
+  RAILID_CHECK(options.coverage_end >= x_need - 1e-9 * (1.0 + std::abs(x_need)),
+               "coverage_end " << options.coverage_end
+                               << " m before the leading wheel's last "
+                                  "position "
+                               << x_need << " m");
   TransformInputs(
-      [&](int j, double t) { return r(x0 + v * t + model.L[j]); }, &input_);
+      [&](int j, double t) {
+        return r(std::min(x0 + v * t + model.L[j], options.coverage_end));
+      },
+      &input_);
   const std::size_t bins = n_ / 2 + 1;
   active_bins_ = 0;
   while (active_bins_ < bins && taper(active_bins_) > 0.0) ++active_bins_;
@@ -265,6 +276,7 @@ SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
     for (std::size_t m = 0; m < options.samples; ++m)
       out.contact_force[i][m] = out.static_force[i] + out.dynamic_force[i][m];
   }
+  out.min_contact = SmallestContactForce(out.contact_force, out.sample_rate);
   return out;
 }
 
