@@ -32,8 +32,8 @@ void CheckBounds(const FitSummary& s, std::vector<std::string>* problems) {
     if (at_lower || !(x < f.upper - tol)) {
       problems->push_back(f.name + " = " + FormatNumber(x) + " " + f.unit +
                           " is at or beyond its bounds [" +
-                          FormatNumber(f.lower) + ", " +
-                          FormatNumber(f.upper) + "] " + f.unit);
+                          FormatNumber(f.lower) + ", " + FormatNumber(f.upper) +
+                          "] " + f.unit);
     }
   }
 }
@@ -58,11 +58,10 @@ void CheckStaticLoad(const FitSummary& s,
     const std::string wheel = "wheel " + std::to_string(i + 1);
     const bool kilo = ratio > 0.5e-3 && ratio < 2e-3;
     if (!kilo && std::abs(ratio) < 0.01) {
-      remarks->push_back("static load: the record of " + wheel +
-                        " has mean " + FormatNumber(mean) +
-                        " N against a static wheel load of " +
-                        FormatNumber(load) +
-                        " N: fine if its static part was removed");
+      remarks->push_back(
+          "static load: the record of " + wheel + " has mean " +
+          FormatNumber(mean) + " N against a static wheel load of " +
+          FormatNumber(load) + " N: fine if its static part was removed");
       return;
     }
     if (ratio > 1.0 / options.static_ratio && ratio < options.static_ratio)
@@ -73,8 +72,9 @@ void CheckStaticLoad(const FitSummary& s,
         FormatNumber(load) + " N" +
         (kilo ? ": the record looks to be in kN; convert it to N"
               : ": check the record's units and the vehicle's mass");
-    problems->push_back("the record's mean force does not match the static "
-                        "wheel load (see the likely causes)");
+    problems->push_back(
+        "the record's mean force does not match the static "
+        "wheel load (see the likely causes)");
     causes->push_back(text);
     return;
   }
@@ -119,7 +119,8 @@ FitAssessment AssessFit(const FitSummary& s,
   CheckBounds(s, &problems);
   const std::array<double, 4>& unexplained =
       s.quality.model_check.unexplained_fraction;
-  const double worst = *std::max_element(unexplained.begin(), unexplained.end());
+  const double worst =
+      *std::max_element(unexplained.begin(), unexplained.end());
   const bool exact = worst < options.exact_fraction;
   for (int i = 0; i < 4; ++i) {
     if (!(unexplained[i] <= options.max_unexplained)) {
@@ -150,8 +151,8 @@ FitAssessment AssessFit(const FitSummary& s,
     char shift[64];
     std::snprintf(shift, sizeof shift, "%+.3f m", reg.offset_m);
     problems.push_back(
-        std::string("the misregistration test: the profile moved by ") +
-        shift + " explains the record significantly better");
+        std::string("the misregistration test: the profile moved by ") + shift +
+        " explains the record significantly better");
     causes.push_back("registration: " +
                      DescribeMisregistration(reg, s.params.v));
   }
@@ -167,10 +168,10 @@ FitAssessment AssessFit(const FitSummary& s,
   out.verdict = FitVerdict::kNotExplained;
   causes.insert(causes.end(), remarks.begin(), remarks.end());
   if (s.quality.registration_checked && !reg.significant) {
-    causes.push_back(
-        "registration: tested, no profile offset within +-" +
-        FormatNumber(kProfileOffsetRange) + " m nor speed within +-" +
-        Percent(kSpeedRange) + " explains the record better");
+    causes.push_back("registration: tested, no profile offset within +-" +
+                     FormatNumber(kProfileOffsetRange) +
+                     " m nor speed within +-" + Percent(kSpeedRange) +
+                     " explains the record better");
   } else if (s.registration.ran && !s.quality.registration_checked) {
     causes.push_back("registration: v and dx_irregularity were fitted");
   }
