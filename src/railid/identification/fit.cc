@@ -289,9 +289,14 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
   std::unique_ptr<ceres::Problem> last = fit_internal::RunLocalStages(
       residual, out.free, options, &u, &evaluations, &out.local, &sigma);
   const RecordResidual* final_residual = &residual;
-  if (residual.transient_parameters() > 0) {
+  double measured_power = 0.0;
+  for (double x : residual.measured_components()) measured_power += x * x;
+  const bool explains =
+      2.0 * out.local.cost <= options.verdict.max_unexplained * measured_power;
+  if (residual.transient_parameters() > 0 && explains) {
     // Variable projection with the modes at the estimate: the basis of the
-    // initial parameters leaves an error that grows with their distance.
+    // initial parameters leaves an error that grows with their distance
+    // (not for an estimate that explains little: its modes mean nothing).
     Dataset at_estimate = dataset;
     at_estimate.params = residual.ParametersAt(u.data());
     last.reset();
@@ -324,7 +329,7 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
     if (!why.empty()) out.notes.push_back("registration: " + why);
   }
   out.assessment =
-      AssessFit(out, dataset, final_residual->transient(), options.verdict);
+      AssessFit(out, dataset, residual.transient(), options.verdict);
   if (out.assessment.verdict == FitVerdict::kExact) {
     // The tests compare the residual with its own level, which is then the
     // engine's round-off and the record's storage precision, not noise.
