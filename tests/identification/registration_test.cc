@@ -14,6 +14,7 @@
 
 #include "railid/core/error.h"
 #include "railid/identification/fit.h"
+#include "railid/identification/line_profile.h"
 #include "railid/io/dataset_json.h"
 #include "testing/cli_runner.h"
 #include "testing/test_util.h"
@@ -236,6 +237,31 @@ TEST(LeadIn, WithoutProjectionTheSameRecordIsReportedNotExplained) {
   EXPECT_EQ(s.skipped_samples, 0);
   EXPECT_EQ(s.assessment.verdict, FitVerdict::kNotExplained);
   EXPECT_THAT(s.BriefReport(), HasSubstr("start-up transient"));
+}
+
+}  // namespace
+}  // namespace railid
+
+namespace railid {
+namespace {
+
+// A misregistered record gives windows that are fitted (status ok) but not
+// explained, counted apart; the registered one none.
+TEST(Verdict, LineProfileCountsNotExplainedWindowsApart) {
+  LineProfileOptions o;
+  o.window = 100.0;
+  o.step = 100.0;
+  o.fallback = false;
+  Dataset d = Noisy(3.5);  // 210 m: two windows
+  const LineProfileSummary good = FitLineProfile(d, o, 1);
+  EXPECT_EQ(good.ok, static_cast<int>(good.windows.size()));
+  EXPECT_EQ(good.not_explained, 0);
+  d.record.x0 -= 0.05;
+  const LineProfileSummary shifted = FitLineProfile(d, o, 1);
+  EXPECT_EQ(shifted.ok, static_cast<int>(shifted.windows.size()));
+  EXPECT_EQ(shifted.not_explained, shifted.ok);
+  for (const WindowResult& w : shifted.windows)
+    EXPECT_EQ(w.verdict, FitVerdict::kNotExplained) << w.window.index;
 }
 
 }  // namespace

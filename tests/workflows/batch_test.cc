@@ -114,8 +114,11 @@ TEST(Batch, AFitStoppedByItsIterationLimitIsReportedNotThrown) {
   EXPECT_EQ(summary["format"], "railid-batch/1");
   EXPECT_EQ(summary["count"], 1);
   EXPECT_EQ(summary["converged"], 0);
+  // One iteration from 3x the truth explains nothing: not a result.
+  EXPECT_EQ(summary["not_explained"], 1);
   const nlohmann::ordered_json& d = summary["datasets"][0];
   EXPECT_EQ(d["status"], "not converged");
+  EXPECT_EQ(d["verdict"], "not explained");
   EXPECT_THAT(d["termination"].get<std::string>(),
               ::testing::StartsWith("NO_CONVERGENCE"));
   EXPECT_EQ(d["seed"], 7);
