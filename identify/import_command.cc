@@ -25,6 +25,7 @@ struct Options {
   double x0 = 0.0;
   std::string description;
   std::string out_path;
+  std::string interpolation = "linear";
   bool quiet = false;
 };
 
@@ -44,8 +45,18 @@ void Run(const Options& a) {
     throw WithFlags(e, kImportFlags);
   }
   d.record = forces.record;
+  if (a.interpolation != "linear" && a.interpolation != "bandlimited") {
+    throw InputError("",
+                     "--interpolation",
+                     "\"" + a.interpolation +
+                         "\": expected \"linear\" (piecewise linear between "
+                         "the profile's points) or \"bandlimited\" (an "
+                         "anti-alias filtered, sampled profile)");
+  }
   if (!a.irregularity_path.empty()) {
     d.irregularity = LoadProfileGridCsv(a.irregularity_path);
+    if (a.interpolation == "bandlimited")
+      d.irregularity->interpolation = ProfileInterpolation::kBandLimited;
     // The loader's coverage rule, reported against the CSV and the options
     // that place the record on it.
     d.file = a.irregularity_path;
@@ -82,11 +93,12 @@ void Run(const Options& a) {
     if (d.irregularity) {
       std::fprintf(stderr,
                    "  irregularity over [%.6g, %.6g] m, %zu points every "
-                   "%.6g m\n",
+                   "%.6g m, read %s\n",
                    d.irregularity->x_start,
                    d.irregularity->x_end(),
                    d.irregularity->values.size(),
-                   d.irregularity->dx);
+                   d.irregularity->dx,
+                   ProfileInterpolationName(d.irregularity->interpolation));
     } else {
       std::fprintf(stderr,
                    "identify import: note: %s\n",
@@ -118,6 +130,12 @@ void AddImportCommand(CLI::App& app) {
                   "Irregularity CSV: x [m], r [m] (down +) on a uniform grid "
                   "covering the wheel positions")
       ->type_name("FILE");
+  cmd->add_option("--interpolation",
+                  a->interpolation,
+                  "How the irregularity is read between its points: linear, "
+                  "or bandlimited (an anti-alias filtered, sampled profile; "
+                  "docs/dataset-format.md)")
+      ->capture_default_str();
   cmd->add_option("--rate", a->rate, "Sample rate of the forces [Hz]")
       ->required()
       ->type_name("FS");

@@ -123,6 +123,43 @@ TEST(IdentifyImport, RoundTripOfASimulatedDatasetIsExact) {
             DatasetToJson(expected).dump() + "\n");
 }
 
+TEST(IdentifyImport, InterpolationFlagIsDeclaredInTheDataset) {
+  const TempDir dir("railid_import");
+  const Dataset original = Simulated();
+  const std::string forces =
+      dir.File("f.csv", ForcesCsv(original.record, true));
+  const std::string profile =
+      dir.File("r.csv", ProfileCsv(*original.irregularity));
+  const auto run = [&](const std::string& interpolation) {
+    return RunIdentify({"import",
+                        "--forces",
+                        forces,
+                        "--params",
+                        kManchester,
+                        "--irregularity",
+                        profile,
+                        "--rate",
+                        Shortest(original.record.sample_rate),
+                        "--x0",
+                        Shortest(original.record.x0),
+                        "--interpolation",
+                        interpolation,
+                        "--out",
+                        dir.Path("d.json")});
+  };
+  const RunResult band = run("bandlimited");
+  ASSERT_EQ(band.exit_code, 0) << band.err;
+  EXPECT_THAT(band.err, HasSubstr("read bandlimited"));
+  EXPECT_THAT(ReadFile(dir.Path("d.json")),
+              HasSubstr("\"interpolation\":\"bandlimited\""));
+  EXPECT_EQ(LoadDatasetFile(dir.Path("d.json")).irregularity->interpolation,
+            ProfileInterpolation::kBandLimited);
+  const RunResult bad = run("sinc");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_THAT(bad.err, HasSubstr("--interpolation"));
+  EXPECT_THAT(bad.err, HasSubstr("\"bandlimited\""));
+}
+
 TEST(IdentifyImport, WithoutTimeColumnOrIrregularityToStdout) {
   const TempDir dir("railid_import");
   const Dataset original = Simulated();

@@ -5,9 +5,11 @@
 #include <algorithm>
 #include <cmath>
 #include <complex>
+#include <functional>
 
 #include "railid/core/check.h"
 #include "railid/core/constants.h"
+#include "railid/irregularity/band_limited_profile.h"
 #include "railid/numerics/any_size_fft.h"
 #include "railid/response/record.h"
 
@@ -110,11 +112,18 @@ std::array<double, 2> FeIrregularitySpan(const Parameters<double>& p,
           x0 + p.v * ((t.record + t.lead_out) * t.dt) + L[0] + kSlopeReach};
 }
 
-FeRecord SimulateFe(const Parameters<double>& p,
-                    const FeSupport& support,
-                    const FeIrregularity& r,
-                    double x0,
-                    const FeOptions& o) {
+namespace {
+
+// r at x_first + k h, k < count, for one wheel (the p f_s input grid).
+using GridSampler = std::function<void(
+    double x_first, double h, std::size_t count, std::vector<double>* out)>;
+
+FeRecord SimulateFeWith(const Parameters<double>& p,
+                        const FeSupport& support,
+                        const FeIrregularity& r,
+                        const GridSampler& grid,
+                        double x0,
+                        const FeOptions& o) {
   RAILID_CHECK(!std::isnan(o.lead_in), "set the lead-in (FeLeadIn)");
   const FeDiscretisation plan = PlanFeDiscretisation(p, support, o);
   const Timeline t = MakeTimeline(p, plan, o, o.lead_in);
@@ -138,9 +147,13 @@ FeRecord SimulateFe(const Parameters<double>& p,
                  "substeps " << t.substeps);
     std::vector<double> coarse(static_cast<std::size_t>(last / q) + 1);
     for (int i = 0; i < 4; ++i) {
-      for (std::size_t k = 0; k < coarse.size(); ++k)
-        coarse[k] =
-            r(x_start + p.v * ((static_cast<long>(k) * q) * t.dt) + L[i]);
+      if (grid) {
+        grid(x_start + L[i], p.v * (q * t.dt), coarse.size(), &coarse);
+      } else {
+        for (std::size_t k = 0; k < coarse.size(); ++k)
+          coarse[k] =
+              r(x_start + p.v * ((static_cast<long>(k) * q) * t.dt) + L[i]);
+      }
       input[i] = Upsample(coarse, q);
       start.r[i] = input[i][0];
       if (p.contact.kH != 0.0)
@@ -223,6 +236,57 @@ FeRecord SimulateFe(const Parameters<double>& p,
     }
   }
   return out;
+}
+
+}  // namespace
+
+FeRecord SimulateFe(const Parameters<double>& p,
+                    const FeSupport& support,
+                    const FeIrregularity& r,
+                    double x0,
+                    const FeOptions& o) {
+  return SimulateFeWith(p, support, r, nullptr, x0, o);
+}
+
+FeRecord SimulateFe(const Parameters<double>& p,
+                    const FeSupport& support,
+                    const SampledProfile& profile,
+                    double x0,
+                    const FeOptions& o) {
+  if (profile.interpolation == ProfileInterpolation::kLinear) {
+    return SimulateFe(
+        p,
+        support,
+        [&](double x) {
+          return EvaluateProfile(profile, std::min(x, profile.x_end()));
+        },
+        x0,
+        o);
+  }
+  const BandLimitedProfile band(profile);
+  const auto value = [&](double x) {
+    return band.Value(std::clamp(x, profile.x_start, profile.x_end()));
+  };
+  FftWorkspace fft;
+  return SimulateFeWith(
+      p,
+      support,
+      value,
+      [&](double x_first,
+          double h,
+          std::size_t count,
+          std::vector<double>* out) {
+        band.Sample(x_first,
+                    h,
+                    count,
+                    profile.x_start,
+                    profile.x_end(),
+                    out,
+                    nullptr,
+                    &fft);
+      },
+      x0,
+      o);
 }
 
 }  // namespace railid

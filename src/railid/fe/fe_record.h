@@ -26,6 +26,7 @@
 #include "railid/fe/fe_engine.h"
 #include "railid/fe/fe_options.h"
 #include "railid/fe/fe_support.h"
+#include "railid/irregularity/irregularity.h"
 #include "railid/params/parameters.h"
 
 namespace railid {
@@ -70,6 +71,16 @@ std::array<double, 2> FeIrregularitySpan(const Parameters<double>& p,
 FeRecord SimulateFe(const Parameters<double>& p,
                     const FeSupport& support,
                     const FeIrregularity& r,
+                    double x0,
+                    const FeOptions& options);
+
+/// As above for a sampled profile, read as it declares and held past its
+/// end: band-limited, the p f_s input grid of each wheel is one chirp-z
+/// evaluation (BandLimitedProfile::Sample); with irregularity_oversampling
+/// 0 each step reads BandLimitedProfile::Value (O(n) a read: slow).
+FeRecord SimulateFe(const Parameters<double>& p,
+                    const FeSupport& support,
+                    const SampledProfile& profile,
                     double x0,
                     const FeOptions& options);
 

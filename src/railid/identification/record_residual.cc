@@ -134,10 +134,9 @@ RecordResidual::RecordResidual(const Dataset& dataset,
   synthesis.oversampling = options.oversampling;
   synthesis.coverage_end = profile.x_end();
   window_ = std::make_unique<RecordWindow>(
-      *reference_,
-      [&](double x) { return EvaluateProfile(profile, x); },
-      record.x0,
-      synthesis);
+      *reference_, profile, record.x0, synthesis);
+  if (profile.interpolation == ProfileInterpolation::kBandLimited)
+    band_limited_ = std::make_unique<BandLimitedProfile>(profile);
 
   // Band: inside (0, exact band of the record].
   const double n = static_cast<double>(record.size());
@@ -293,6 +292,23 @@ const WheelSpectra& RecordResidual::InputsAt(
   const SampledProfile& profile = *dataset_.irregularity;
   const double x0 = dataset_.record.x0;
   const std::array<double, 4>& L = reference_->L;
+  if (band_limited_ != nullptr) {
+    const bool sv = d_speed != nullptr && speed_ >= 0;
+    const bool so = d_offset != nullptr && offset_ >= 0;
+    TransformBandLimitedInputs(*window_,
+                               *band_limited_,
+                               x0,
+                               v,
+                               dx,
+                               L,
+                               sv ? free_[speed_].Slope(u[speed_]) : 0.0,
+                               so ? free_[offset_].Slope(u[offset_]) : 0.0,
+                               inputs,
+                               sv ? d_speed : nullptr,
+                               so ? d_offset : nullptr,
+                               workspace);
+    return *inputs;
+  }
   // r_j(t) = r(x0 + v t + L_j - dx), held at the profile's ends (the
   // coverage check keeps the record itself inside it at the initial values).
   const auto position = [&](int j, double t) {
@@ -336,15 +352,31 @@ bool RecordResidual::ModelComponentsFor(const Parameters<double>& p,
   const std::array<double, 4>& L = reference_->L;
   std::unique_ptr<SynthesisWorkspace> workspace = Acquire();
   WheelSpectra inputs;
-  window_->TransformInputs(
-      [&](int j, double t) {
-        return EvaluateProfile(profile,
-                               std::clamp(x0 + input_speed * t + L[j] - offset,
-                                          profile.x_start,
-                                          profile.x_end()));
-      },
-      &inputs,
-      workspace.get());
+  if (band_limited_ != nullptr) {
+    TransformBandLimitedInputs(*window_,
+                               *band_limited_,
+                               x0,
+                               input_speed,
+                               offset,
+                               L,
+                               0.0,
+                               0.0,
+                               &inputs,
+                               nullptr,
+                               nullptr,
+                               workspace.get());
+  } else {
+    window_->TransformInputs(
+        [&](int j, double t) {
+          return EvaluateProfile(
+              profile,
+              std::clamp(x0 + input_speed * t + L[j] - offset,
+                         profile.x_start,
+                         profile.x_end()));
+        },
+        &inputs,
+        workspace.get());
+  }
   std::array<std::vector<double>, 4> dynamic;
   Synthesize({{&node_H, &inputs}}, workspace.get(), &dynamic);
   components->resize(num_residuals_);

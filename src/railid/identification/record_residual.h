@@ -178,6 +178,8 @@ class RecordResidual {
   ResidualOptions options_;
   std::unique_ptr<CoupledModel> reference_;
   std::unique_ptr<RecordWindow> window_;
+  // The profile's band-limited reading (null when it declares linear).
+  std::unique_ptr<BandLimitedProfile> band_limited_;
   int speed_ = -1;   // free index of v, -1: not free
   int offset_ = -1;  // free index of dx_irregularity, -1: not free
   double lead_in_ = 0.0;

@@ -18,19 +18,31 @@
 
 namespace railid {
 
+/// How a sampled profile is read between its points (docs/dataset-format.md).
+enum class ProfileInterpolation {
+  kLinear,       ///< piecewise linear ("linear", EvaluateProfile)
+  kBandLimited,  ///< band-limited ("bandlimited", band_limited_profile.h)
+};
+
+/// "linear" or "bandlimited", the names of the file formats.
+const char* ProfileInterpolationName(ProfileInterpolation interpolation);
+
 /// r(x_start + j dx) = values[j], j = 0..n-1 [m]. Between grid points the
-/// profile is linear (EvaluateProfile), so a position on the grid takes the
-/// sample itself.
+/// profile is linear (EvaluateProfile) or band-limited (BandLimitedProfile),
+/// as `interpolation` declares; the consumers that sample it (record
+/// synthesis, the fit, the FE engine) honour the declaration.
 struct SampledProfile {
   double x_start = 0.0;        ///< position of values[0] [m]
   double dx = 0.0;             ///< grid spacing, > 0 [m]
   std::vector<double> values;  ///< rail-top irregularity [m]
+  ProfileInterpolation interpolation = ProfileInterpolation::kLinear;
 
   /// Position of the last sample, x_start + (n - 1) dx [m].
   double x_end() const;
 };
 
-/// Piecewise-linear interpolation of `profile` at x; exact at grid points
+/// Piecewise-linear interpolation of `profile` at x (whatever its
+/// `interpolation`); exact at grid points
 /// (x = x_start + j dx gives values[j] bit for bit when j dx is exact).
 /// RAILID_CHECKs x_start <= x <= x_end (callers check coverage first and
 /// report shortfalls as input errors).

@@ -8,6 +8,11 @@
 
 namespace railid {
 
+const char* ProfileInterpolationName(ProfileInterpolation interpolation) {
+  return interpolation == ProfileInterpolation::kBandLimited ? "bandlimited"
+                                                             : "linear";
+}
+
 double SampledProfile::x_end() const {
   return values.empty() ? x_start
                         : x_start + dx * static_cast<double>(values.size() - 1);

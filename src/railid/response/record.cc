@@ -12,6 +12,7 @@
 #include "railid/core/constants.h"
 #include "railid/core/error.h"
 #include "railid/coupled/static_solution.h"
+#include "railid/numerics/band_limited.h"
 #include "railid/response/fast_frf.h"
 #include "railid/spectrum/spectrum.h"
 
@@ -47,12 +48,7 @@ double LeadOutSeconds(double fs, int p) {
 // super-algebraically decaying tails (a raised cosine's decay only like
 // t^-3, which the direct contact-spring feedthrough, ~sH r, makes visible).
 double AntiAliasingTaper(double f, double f_pass, double f_stop) {
-  if (f <= f_pass) return 1.0;
-  if (f >= f_stop) return 0.0;
-  const double u = (f - f_pass) / (f_stop - f_pass);
-  const double a = std::exp(-1.0 / u);
-  const double b = std::exp(-1.0 / (1.0 - u));
-  return b / (a + b);
+  return SmoothSpectralStep(f, f_pass, f_stop);
 }
 
 double SynthesisLeadOut(double sample_rate, int oversampling) {
@@ -111,6 +107,49 @@ RecordWindow::RecordWindow(const CoupledModel& model,
                            const std::function<double(double)>& r,
                            double x0,
                            const SynthesisOptions& options)
+    : RecordWindow(model, x0, options) {
+  const double v = model.params.v;
+  TransformInputs(
+      [&](int j, double t) {
+        return r(std::min(x0 + v * t + model.L[j], options.coverage_end));
+      },
+      &input_);
+}
+
+RecordWindow::RecordWindow(const CoupledModel& model,
+                           const SampledProfile& profile,
+                           double x0,
+                           const SynthesisOptions& options)
+    : RecordWindow(model, x0, options) {
+  const double v = model.params.v;
+  const double hold = std::min(options.coverage_end, profile.x_end());
+  if (profile.interpolation == ProfileInterpolation::kLinear) {
+    TransformInputs(
+        [&](int j, double t) {
+          return EvaluateProfile(profile,
+                                 std::min(x0 + v * t + model.L[j], hold));
+        },
+        &input_);
+    return;
+  }
+  SynthesisWorkspace workspace;
+  std::array<std::vector<double>, 4> samples;
+  SampleBandLimitedInputs(*this,
+                          BandLimitedProfile(profile),
+                          x0,
+                          v,
+                          model.L,
+                          profile.x_start,
+                          hold,
+                          &samples,
+                          nullptr,
+                          &workspace.fft);
+  TransformSamples(samples, &input_, &workspace);
+}
+
+RecordWindow::RecordWindow(const CoupledModel& model,
+                           double x0,
+                           const SynthesisOptions& options)
     : options_(options) {
   const double v = model.params.v;
   RAILID_CHECK(v > 0.0, "v = " << v);
@@ -137,20 +176,15 @@ RecordWindow::RecordWindow(const CoupledModel& model,
   // r(coverage_end): the record's forces are causal, so only the taper's
   // short non-causal kernel sees the extension, on the last samples
   // (docs/forced-response.md, "The end of the record").
-  time_range_ = {-options.lead_in,
-                 static_cast<double>(options.samples - 1) / fs +
-                     LeadOutSeconds(fs, p)};
+  time_range_ = {
+      -options.lead_in,
+      static_cast<double>(options.samples - 1) / fs + LeadOutSeconds(fs, p)};
   const double x_need = IrregularitySpan(model, x0, options)[1];
   RAILID_CHECK(options.coverage_end >= x_need - 1e-9 * (1.0 + std::abs(x_need)),
                "coverage_end " << options.coverage_end
                                << " m before the leading wheel's last "
                                   "position "
                                << x_need << " m");
-  TransformInputs(
-      [&](int j, double t) {
-        return r(std::min(x0 + v * t + model.L[j], options.coverage_end));
-      },
-      &input_);
   const std::size_t bins = n_ / 2 + 1;
   active_bins_ = 0;
   while (active_bins_ < bins && taper(active_bins_) > 0.0) ++active_bins_;
@@ -171,8 +205,97 @@ void RecordWindow::TransformInputs(
   SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
   ws.samples.resize(n_);
   for (int j = 0; j < 4; ++j) {
-    for (std::size_t k = 0; k < n_; ++k) ws.samples[k] = sample(j, InputTime(k));
+    for (std::size_t k = 0; k < n_; ++k)
+      ws.samples[k] = sample(j, InputTime(k));
     ws.fft.Forward(ws.samples, &(*out)[j]);
+  }
+}
+
+std::array<double, 4> RecordWindow::InputTimeGrid() const {
+  return {-static_cast<double>(first_) / fs_internal_,
+          1.0 / fs_internal_,
+          time_range_[0],
+          time_range_[1]};
+}
+
+void RecordWindow::TransformSamples(
+    const std::array<std::vector<double>, 4>& samples,
+    WheelSpectra* out,
+    SynthesisWorkspace* workspace) const {
+  SynthesisWorkspace local;
+  SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
+  for (int j = 0; j < 4; ++j) {
+    RAILID_CHECK(samples[j].size() == n_, "samples " << samples[j].size());
+    ws.fft.Forward(samples[j], &(*out)[j]);
+  }
+}
+
+void SampleBandLimitedInputs(const RecordWindow& window,
+                             const BandLimitedProfile& profile,
+                             double x0,
+                             double v,
+                             const std::array<double, 4>& L,
+                             double x_lo,
+                             double x_hi,
+                             std::array<std::vector<double>, 4>* r,
+                             std::array<std::vector<double>, 4>* slope,
+                             FftWorkspace* workspace) {
+  const std::array<double, 4> t = window.InputTimeGrid();
+  for (int j = 0; j < 4; ++j) {
+    // clamp(a + v clamp(t0 + k dt, t_lo, t_hi), x_lo, x_hi) = clamp(a + v
+    // t0 + k v dt, lo, hi), v > 0: one uniform grid between two holds.
+    const double a = x0 + L[j];
+    const double hi = std::min(x_hi, a + v * t[3]);
+    const double lo = std::min(std::max(x_lo, a + v * t[2]), hi);
+    profile.Sample(a + v * t[0],
+                   v * t[1],
+                   window.size(),
+                   lo,
+                   hi,
+                   &(*r)[j],
+                   slope != nullptr ? &(*slope)[j] : nullptr,
+                   workspace);
+  }
+}
+
+void TransformBandLimitedInputs(const RecordWindow& window,
+                                const BandLimitedProfile& profile,
+                                double x0,
+                                double v,
+                                double shift,
+                                const std::array<double, 4>& L,
+                                double v_scale,
+                                double shift_scale,
+                                WheelSpectra* inputs,
+                                WheelSpectra* d_speed,
+                                WheelSpectra* d_shift,
+                                SynthesisWorkspace* workspace) {
+  SynthesisWorkspace local;
+  SynthesisWorkspace& ws = workspace != nullptr ? *workspace : local;
+  std::array<std::vector<double>, 4> r, slope;
+  const bool derive = d_speed != nullptr || d_shift != nullptr;
+  SampleBandLimitedInputs(window,
+                          profile,
+                          x0 - shift,
+                          v,
+                          L,
+                          profile.x_start(),
+                          profile.x_end(),
+                          &r,
+                          derive ? &slope : nullptr,
+                          &ws.fft);
+  window.TransformSamples(r, inputs, &ws);
+  if (d_speed != nullptr) {
+    for (int j = 0; j < 4; ++j)
+      for (std::size_t k = 0; k < window.size(); ++k)
+        r[j][k] = v_scale * window.InputTime(k) * slope[j][k];
+    window.TransformSamples(r, d_speed, &ws);
+  }
+  if (d_shift != nullptr) {
+    for (int j = 0; j < 4; ++j)
+      for (std::size_t k = 0; k < window.size(); ++k)
+        r[j][k] = -shift_scale * slope[j][k];
+    window.TransformSamples(r, d_shift, &ws);
   }
 }
 
@@ -242,11 +365,12 @@ void RecordWindow::ApplySpectrum(
   }
 }
 
-SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
-                                   const std::function<double(double)>& r,
-                                   double x0,
-                                   const SynthesisOptions& options) {
-  const RecordWindow window(model, r, x0, options);
+namespace {
+
+SynthesizedRecord SynthesizeOnWindow(const CoupledModel& model,
+                                     const RecordWindow& window,
+                                     double x0,
+                                     const SynthesisOptions& options) {
   SynthesizedRecord out;
   out.sample_rate = options.sample_rate;
   out.x0 = x0;
@@ -278,6 +402,24 @@ SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
   }
   out.min_contact = SmallestContactForce(out.contact_force, out.sample_rate);
   return out;
+}
+
+}  // namespace
+
+SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
+                                   const std::function<double(double)>& r,
+                                   double x0,
+                                   const SynthesisOptions& options) {
+  return SynthesizeOnWindow(
+      model, RecordWindow(model, r, x0, options), x0, options);
+}
+
+SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
+                                   const SampledProfile& profile,
+                                   double x0,
+                                   const SynthesisOptions& options) {
+  return SynthesizeOnWindow(
+      model, RecordWindow(model, profile, x0, options), x0, options);
 }
 
 double RecordRms(const std::array<std::vector<double>, 4>& channels) {

@@ -35,6 +35,8 @@
 
 #include "railid/coupled/characteristic.h"
 #include "railid/data/dataset.h"
+#include "railid/irregularity/band_limited_profile.h"
+#include "railid/irregularity/irregularity.h"
 #include "railid/numerics/any_size_fft.h"
 #include "railid/params/parameters.h"
 
@@ -129,6 +131,14 @@ class RecordWindow {
                const std::function<double(double)>& r,
                double x0,
                const SynthesisOptions& options);
+  /// The same for a sampled profile read as it declares: linear as
+  /// EvaluateProfile, band-limited on the window's uniform grid by
+  /// SampleBandLimitedInputs; positions held inside [x_start,
+  /// min(coverage_end, x_end)].
+  RecordWindow(const CoupledModel& model,
+               const SampledProfile& profile,
+               double x0,
+               const SynthesisOptions& options);
 
   std::size_t size() const { return n_; }  ///< window length (samples)
   /// Bins 0..active_bins()-1 have a non-zero taper (f < f_s / 2).
@@ -144,6 +154,13 @@ class RecordWindow {
   void TransformInputs(const std::function<double(int, double)>& sample,
                        WheelSpectra* out,
                        SynthesisWorkspace* workspace = nullptr) const;
+  /// The time grid behind InputTime: InputTime(k) = clamp(t0 + k / (p f_s),
+  /// t_lo, t_hi); returns {t0, 1 / (p f_s), t_lo, t_hi} [s].
+  std::array<double, 4> InputTimeGrid() const;
+  /// The transforms of given samples u_j[k], k < size().
+  void TransformSamples(const std::array<std::vector<double>, 4>& samples,
+                        WheelSpectra* out,
+                        SynthesisWorkspace* workspace = nullptr) const;
   /// The window's own input spectra.
   const WheelSpectra& inputs() const { return input_; }
   /// Record samples of sum_j h_ij * r_j for the transfer `transfer(k, &H)`
@@ -162,6 +179,11 @@ class RecordWindow {
       SynthesisWorkspace* workspace = nullptr) const;
 
  private:
+  // Everything but the inputs.
+  RecordWindow(const CoupledModel& model,
+               double x0,
+               const SynthesisOptions& options);
+
   SynthesisOptions options_;
   double fs_internal_ = 0.0;
   std::size_t n_ = 0;
@@ -181,6 +203,46 @@ SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
                                    const std::function<double(double)>& r,
                                    double x0,
                                    const SynthesisOptions& options);
+
+/// As above, for a sampled profile read as it declares (RecordWindow).
+SynthesizedRecord SynthesizeRecord(const CoupledModel& model,
+                                   const SampledProfile& profile,
+                                   double x0,
+                                   const SynthesisOptions& options);
+
+/// The inputs r(x_jk) of a band-limited profile on the window's grid, x_jk
+/// = clamp(x0 + v InputTime(k) + L_j, x_lo, x_hi), and (slope not null)
+/// dr/dx there (0 where held at the profile's ends): four chirp-z
+/// evaluations on the uniform grid x0 + L_j + v (t0 + k / (p f_s)), the
+/// held times and positions taking r at the hold (BandLimitedProfile).
+void SampleBandLimitedInputs(const RecordWindow& window,
+                             const BandLimitedProfile& profile,
+                             double x0,
+                             double v,
+                             const std::array<double, 4>& L,
+                             double x_lo,
+                             double x_hi,
+                             std::array<std::vector<double>, 4>* r,
+                             std::array<std::vector<double>, 4>* slope,
+                             FftWorkspace* workspace);
+
+/// The input spectra of a band-limited profile read at speed v and shifted
+/// by `shift`, r_j(t) = r(x0 + v t + L_j - shift) held inside [x_start,
+/// x_end], and, where not null, those of dr_j/dv = t r'(x) times v_scale and
+/// of dr_j/dshift = -r'(x) times shift_scale (the fit's unknowns v and
+/// dx_irregularity, scaled by their dp/du).
+void TransformBandLimitedInputs(const RecordWindow& window,
+                                const BandLimitedProfile& profile,
+                                double x0,
+                                double v,
+                                double shift,
+                                const std::array<double, 4>& L,
+                                double v_scale,
+                                double shift_scale,
+                                WheelSpectra* inputs,
+                                WheelSpectra* d_speed,
+                                WheelSpectra* d_shift,
+                                SynthesisWorkspace* workspace);
 
 /// Root mean square of the four channels together [N].
 double RecordRms(const std::array<std::vector<double>, 4>& channels);

@@ -37,8 +37,8 @@ void ZeroFillBefore(const CoupledModel& model,
                     SimulationResult* out) {
   const double available =
       std::max(0.0, (x0 + model.L[3] - profile->x_start) / model.params.v);
-  const auto m = static_cast<std::size_t>(
-      std::ceil(before / profile->dx * (1.0 - 1e-12)));
+  const auto m =
+      static_cast<std::size_t>(std::ceil(before / profile->dx * (1.0 - 1e-12)));
   profile->values.insert(profile->values.begin(), m, 0.0);
   profile->x_start -= static_cast<double>(m) * profile->dx;
   out->zero_filled_m = static_cast<double>(m) * profile->dx;
@@ -100,8 +100,9 @@ void SimulateOptions::Validate() const {
         fail("band_hz", "expected 0 <= f_lo < f_hi Hz");
         break;
       case BandFault::kAboveNyquist:
-        fail("band_hz", "expected f_hi <= " + FormatNumber(sample_rate / 2.0) +
-                            " Hz, the Nyquist frequency of the sample rate");
+        fail("band_hz",
+             "expected f_hi <= " + FormatNumber(sample_rate / 2.0) +
+                 " Hz, the Nyquist frequency of the sample rate");
         break;
     }
   }
@@ -225,16 +226,14 @@ SimulationResult Simulate(const Parameters<double>& params,
   }
   out.span = {x0 + read[0], std::min(x0 + read[1], profile.x_end())};
 
-  // Held past the profile's end (the FE engine reads its lead-out too).
-  const auto r = [&](double x) {
-    return EvaluateProfile(profile, std::min(x, profile.x_end()));
-  };
+  // Both engines read the profile as it declares, held past its end (the
+  // FE engine reads its lead-out too).
   synthesis.coverage_end = profile.x_end();
   std::array<std::vector<double>, 4> forces;
   if (fe) {
     const FeSupport support =
         o.fe_support ? *o.fe_support : ContinuousSupport(params);
-    FeRecord rec = SimulateFe(params, support, r, x0, fe_options);
+    FeRecord rec = SimulateFe(params, support, profile, x0, fe_options);
     out.dynamic_rms = RecordRms(rec.dynamic_force);
     forces = std::move(rec.contact_force);
     for (int i = 0; i < 4; ++i) {
@@ -249,7 +248,9 @@ SimulationResult Simulate(const Parameters<double>& params,
     }
     out.fe = std::move(rec);
   } else {
-    const SynthesizedRecord rec = SynthesizeRecord(model, r, x0, synthesis);
+    // The profile as it declares itself read (a generated one: linear).
+    const SynthesizedRecord rec =
+        SynthesizeRecord(model, profile, x0, synthesis);
     out.fft_size = rec.fft_size;
     out.frf_evaluations = rec.frf_evaluations;
     out.dynamic_rms = RecordRms(rec.dynamic_force);
