@@ -49,6 +49,39 @@ double Estimate(const FitSummary& s, const std::string& name) {
   return m < 0 ? 0.0 : s.estimate[m];
 }
 
+// The relative rms mismatch between the Jacobian's columns for v and
+// dx_irregularity (free = s, v, dx at s = truth, v = 60.0137 m/s, dx =
+// 4.37 mm: off the profile's grid, where at dx = 0 and the dataset's v every
+// input sample would sit on a grid point) and central differences of step h.
+std::array<double, 2> SpeedAndOffsetMismatch(const Dataset& d, double h) {
+  const std::vector<FreeParameter> free = MakeFreeParameters(
+      {"s", "v", kProfileOffsetName}, {}, d.params, "", "free");
+  const RecordResidual residual(d, free, ResidualOptions());
+  std::vector<double> u = {free[0].Normalised(d.params.track.s),
+                           free[1].Normalised(60.0137),
+                           free[2].Normalised(0.00437)};
+  const int m = residual.num_residuals(), n = 3;
+  std::vector<double> e(m), J(m * n), plus(m), minus(m);
+  EXPECT_TRUE(residual.Evaluate(u.data(), e.data(), J.data()));
+  std::array<double, 2> mismatch = {1.0, 1.0};
+  for (int c = 1; c < n; ++c) {
+    std::vector<double> up = u, um = u;
+    up[c] += h;
+    um[c] -= h;
+    EXPECT_TRUE(residual.Evaluate(up.data(), plus.data(), nullptr));
+    EXPECT_TRUE(residual.Evaluate(um.data(), minus.data(), nullptr));
+    double diff = 0.0, norm = 0.0;
+    for (int r = 0; r < m; ++r) {
+      const double fd = (plus[r] - minus[r]) / (2.0 * h);
+      diff += (fd - J[r * n + c]) * (fd - J[r * n + c]);
+      norm += fd * fd;
+    }
+    EXPECT_GT(norm, 0.0) << free[c].name;
+    if (norm > 0.0) mismatch[c - 1] = std::sqrt(diff / norm);
+  }
+  return mismatch;
+}
+
 TEST(Registration, SpeedAndOffsetJacobianMatchesCentralDifferences) {
   Dataset d = Noisy(2.0);
   // A smooth profile on a fine grid over the same span: the Jacobian is
@@ -65,36 +98,20 @@ TEST(Registration, SpeedAndOffsetJacobianMatchesCentralDifferences) {
                         3e-4 * std::sin(2.0 * M_PI * x / 3.1 + 1.0) +
                         1e-3 * std::sin(2.0 * M_PI * x / 11.0 + 2.0);
   }
-  ResidualOptions o;
-  const std::vector<FreeParameter> free = MakeFreeParameters(
-      {"s", "v", kProfileOffsetName}, {}, d.params, "", "free");
-  const RecordResidual residual(d, free, o);
-  // Off the profile's grid (at dx = 0 and the dataset's v every input
-  // sample sits on a grid point, a kink of the linear interpolant).
-  std::vector<double> u = {free[0].Normalised(d.params.track.s),
-                           free[1].Normalised(60.0137),
-                           free[2].Normalised(0.00437)};
-  const int m = residual.num_residuals(), n = 3;
-  std::vector<double> e(m), J(m * n), plus(m), minus(m);
-  ASSERT_TRUE(residual.Evaluate(u.data(), e.data(), J.data()));
   // Central differences converge to the derivative only once the steps
   // cross few grid points: 1e-8 in u is 2e-7 m of offset.
-  const double h = 1e-8;
-  for (int c = 1; c < n; ++c) {
-    std::vector<double> up = u, um = u;
-    up[c] += h;
-    um[c] -= h;
-    ASSERT_TRUE(residual.Evaluate(up.data(), plus.data(), nullptr));
-    ASSERT_TRUE(residual.Evaluate(um.data(), minus.data(), nullptr));
-    double diff = 0.0, norm = 0.0;
-    for (int r = 0; r < m; ++r) {
-      const double fd = (plus[r] - minus[r]) / (2.0 * h);
-      diff += (fd - J[r * n + c]) * (fd - J[r * n + c]);
-      norm += fd * fd;
-    }
-    ASSERT_GT(norm, 0.0) << free[c].name;
-    EXPECT_LT(std::sqrt(diff / norm), 1e-4) << free[c].name;
-  }
+  for (double mismatch : SpeedAndOffsetMismatch(d, 1e-8))
+    EXPECT_LT(mismatch, 1e-4);
+}
+
+// Read band-limited (TransformBandLimitedInputs: dr_j/dv = t r'(x), dr_j/ddx
+// = -r'(x) by the chirp-z derivative) the profile is smooth, so central
+// differences converge on the dataset's own grid.
+TEST(Registration, BandLimitedSpeedAndOffsetJacobianMatchesCentralDifferences) {
+  Dataset d = Noisy(1.0);
+  d.irregularity->interpolation = ProfileInterpolation::kBandLimited;
+  for (double mismatch : SpeedAndOffsetMismatch(d, 1e-6))
+    EXPECT_LT(mismatch, 1e-6);
 }
 
 TEST(Registration, FitRecoversOffsetAndSpeedAndUnbiasedTrack) {
