@@ -288,26 +288,44 @@ const WheelSpectra& RecordResidual::InputsAt(
   if (speed_ < 0 && offset_ < 0) return window_->inputs();
   const double v =
       speed_ < 0 ? dataset_.params.v : free_[speed_].Value(u[speed_]);
-  const double dx = ProfileOffsetAt(free_, u);
+  // The derivatives times dp/du of the normalised unknown.
+  const bool sv = d_speed != nullptr && speed_ >= 0;
+  const bool so = d_offset != nullptr && offset_ >= 0;
+  InputsFor(v,
+            ProfileOffsetAt(free_, u),
+            {sv ? free_[speed_].Slope(u[speed_]) : 0.0,
+             so ? free_[offset_].Slope(u[offset_]) : 0.0},
+            inputs,
+            sv ? d_speed : nullptr,
+            so ? d_offset : nullptr,
+            workspace);
+  return *inputs;
+}
+
+void RecordResidual::InputsFor(double v,
+                               double dx,
+                               std::array<double, 2> scale,
+                               WheelSpectra* inputs,
+                               WheelSpectra* d_speed,
+                               WheelSpectra* d_offset,
+                               SynthesisWorkspace* workspace) const {
   const SampledProfile& profile = *dataset_.irregularity;
   const double x0 = dataset_.record.x0;
   const std::array<double, 4>& L = reference_->L;
   if (band_limited_ != nullptr) {
-    const bool sv = d_speed != nullptr && speed_ >= 0;
-    const bool so = d_offset != nullptr && offset_ >= 0;
     TransformBandLimitedInputs(*window_,
                                *band_limited_,
                                x0,
                                v,
                                dx,
                                L,
-                               sv ? free_[speed_].Slope(u[speed_]) : 0.0,
-                               so ? free_[offset_].Slope(u[offset_]) : 0.0,
+                               scale[0],
+                               scale[1],
                                inputs,
-                               sv ? d_speed : nullptr,
-                               so ? d_offset : nullptr,
+                               d_speed,
+                               d_offset,
                                workspace);
-    return *inputs;
+    return;
   }
   // r_j(t) = r(x0 + v t + L_j - dx), held at the profile's ends (the
   // coverage check keeps the record itself inside it at the initial values).
@@ -319,26 +337,23 @@ const WheelSpectra& RecordResidual::InputsAt(
       inputs,
       workspace);
   // d r_j / d v = t r'(x), d r_j / d dx = -r'(x) (ProfileSlope is 0 where
-  // the position is held), times dp/du of the normalised unknown.
-  if (d_speed != nullptr && speed_ >= 0) {
-    const double slope = free_[speed_].Slope(u[speed_]);
+  // the position is held).
+  if (d_speed != nullptr) {
     window_->TransformInputs(
         [&](int j, double t) {
-          return slope * t * ProfileSlope(profile, position(j, t));
+          return scale[0] * t * ProfileSlope(profile, position(j, t));
         },
         d_speed,
         workspace);
   }
-  if (d_offset != nullptr && offset_ >= 0) {
-    const double slope = free_[offset_].Slope(u[offset_]);
+  if (d_offset != nullptr) {
     window_->TransformInputs(
         [&](int j, double t) {
-          return -slope * ProfileSlope(profile, position(j, t));
+          return -scale[1] * ProfileSlope(profile, position(j, t));
         },
         d_offset,
         workspace);
   }
-  return *inputs;
 }
 
 bool RecordResidual::ModelComponentsFor(const Parameters<double>& p,
@@ -347,36 +362,10 @@ bool RecordResidual::ModelComponentsFor(const Parameters<double>& p,
                                         std::vector<double>* components) const {
   std::vector<Eigen::Matrix4cd> node_H;
   if (!NodeValues(p, &node_H)) return false;
-  const SampledProfile& profile = *dataset_.irregularity;
-  const double x0 = dataset_.record.x0;
-  const std::array<double, 4>& L = reference_->L;
   std::unique_ptr<SynthesisWorkspace> workspace = Acquire();
   WheelSpectra inputs;
-  if (band_limited_ != nullptr) {
-    TransformBandLimitedInputs(*window_,
-                               *band_limited_,
-                               x0,
-                               input_speed,
-                               offset,
-                               L,
-                               0.0,
-                               0.0,
-                               &inputs,
-                               nullptr,
-                               nullptr,
-                               workspace.get());
-  } else {
-    window_->TransformInputs(
-        [&](int j, double t) {
-          return EvaluateProfile(
-              profile,
-              std::clamp(x0 + input_speed * t + L[j] - offset,
-                         profile.x_start,
-                         profile.x_end()));
-        },
-        &inputs,
-        workspace.get());
-  }
+  InputsFor(
+      input_speed, offset, {}, &inputs, nullptr, nullptr, workspace.get());
   std::array<std::vector<double>, 4> dynamic;
   Synthesize({{&node_H, &inputs}}, workspace.get(), &dynamic);
   components->resize(num_residuals_);

@@ -161,6 +161,16 @@ class RecordResidual {
                                WheelSpectra* d_speed,
                                WheelSpectra* d_offset,
                                SynthesisWorkspace* workspace) const;
+  // The inputs r_j(t) = r(x0 + v t + L_j - dx), held at the profile's ends
+  // and read as it declares, and (where not null) their derivatives with
+  // respect to v and dx times scale[0] and scale[1].
+  void InputsFor(double v,
+                 double dx,
+                 std::array<double, 2> scale,
+                 WheelSpectra* inputs,
+                 WheelSpectra* d_speed,
+                 WheelSpectra* d_offset,
+                 SynthesisWorkspace* workspace) const;
   // H at the nodes by the fast evaluator (values only).
   bool NodeValues(const Parameters<double>& p,
                   std::vector<Eigen::Matrix4cd>* node_H) const;
