@@ -161,6 +161,16 @@ class RecordResidual {
                                WheelSpectra* d_speed,
                                WheelSpectra* d_offset,
                                SynthesisWorkspace* workspace) const;
+  // The inputs r_j(t) = r(x0 + v t + L_j - dx), held at the profile's ends
+  // and read as it declares, and (where not null) their derivatives with
+  // respect to v and dx times scale[0] and scale[1].
+  void InputsFor(double v,
+                 double dx,
+                 std::array<double, 2> scale,
+                 WheelSpectra* inputs,
+                 WheelSpectra* d_speed,
+                 WheelSpectra* d_offset,
+                 SynthesisWorkspace* workspace) const;
   // H at the nodes by the fast evaluator (values only).
   bool NodeValues(const Parameters<double>& p,
                   std::vector<Eigen::Matrix4cd>* node_H) const;
@@ -178,6 +188,8 @@ class RecordResidual {
   ResidualOptions options_;
   std::unique_ptr<CoupledModel> reference_;
   std::unique_ptr<RecordWindow> window_;
+  // The profile's band-limited reading (null when it declares linear).
+  std::unique_ptr<BandLimitedProfile> band_limited_;
   int speed_ = -1;   // free index of v, -1: not free
   int offset_ = -1;  // free index of dx_irregularity, -1: not free
   double lead_in_ = 0.0;
