@@ -14,6 +14,8 @@ set(RAILID_TESTS_MATCHING "" CACHE STRING "Build only the tests whose path below
 if(NOT RAILID_WITH_MPI)
   list(FILTER RAILID_TEST_SOURCES EXCLUDE REGEX "_mpi_test\\.cc$")
 endif()
+option(RAILID_UNITY_TESTS "Compile the test files of each folder of tests/ as one unit" ON)
+set(RAILID_UNITY_BATCH_SIZE 0 CACHE STRING "Test files per unity unit (0: the whole folder)")
 set(RAILID_TEST_MODULES)
 foreach(source ${RAILID_TEST_SOURCES})
   file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
@@ -41,6 +43,13 @@ foreach(module ${RAILID_TEST_MODULES})
     target_sources(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz/fuzz_targets.cc)
     target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
   endif()
+  # One compilation per folder (a unity build): gtest, gmock, Eigen and json
+  # are parsed and their templates instantiated once per folder instead of
+  # once per file, about a quarter of the CPU (docs/performance.md). Each
+  # test file therefore keeps its helpers in a namespace named after the
+  # file, not an anonymous one, so that two files' helpers cannot collide.
+  set_target_properties(${name} PROPERTIES
+    UNITY_BUILD ${RAILID_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE ${RAILID_UNITY_BATCH_SIZE})
   # The tests' own code is not what they time (benchmarks do that); at -O1
   # the template instantiations in them compile in about half the time.
   target_compile_options(${name} PRIVATE -O1)

@@ -9,7 +9,7 @@
 
 #include "ceres/ceres.h"
 
-namespace {
+namespace dependencies_test {
 
 TEST(Dependencies, NloptIsTheCxxBuild) {
   nlopt::opt ags(nlopt::GN_AGS, 2);
@@ -60,4 +60,4 @@ TEST(Dependencies, CeresSolvesAOneParameterProblem) {
   EXPECT_NEAR(x, 10.0, 1e-6);
 }
 
-}  // namespace
+}  // namespace dependencies_test

@@ -16,7 +16,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace batch_command_test {
 
 using ::testing::HasSubstr;
 using testing::RunIdentify;
@@ -152,5 +152,5 @@ TEST(IdentifyBatch, MpiNeedsAnMpiBuild) {
 }
 #endif
 
-}  // namespace
+}  // namespace batch_command_test
 }  // namespace railid

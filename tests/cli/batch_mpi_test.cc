@@ -13,7 +13,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace batch_mpi_test {
 
 using ::testing::HasSubstr;
 using testing::RunResult;
@@ -91,5 +91,5 @@ TEST(IdentifyBatchMpi, AnInvalidListIsReportedOnceByRankZero) {
   EXPECT_FALSE(std::filesystem::exists(dir.Path("out")));
 }
 
-}  // namespace
+}  // namespace batch_mpi_test
 }  // namespace railid

@@ -20,7 +20,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace design_commands_test {
 
 using nlohmann::json;
 using ::railid::testing::ReadFile;
@@ -164,5 +164,5 @@ TEST(DesignCommands, BadInputExitsTwoAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.Path("r.json")));
 }
 
-}  // namespace
+}  // namespace design_commands_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "testing/cli_runner.h"
 #include "testing/test_util.h"
 
-namespace {
+namespace determinism_test {
 
 using nlohmann::json;
 using ::railid::testing::ReadFile;
@@ -125,4 +125,4 @@ TEST(Determinism, TuneIsByteIdenticalAndRecordsItsSeed) {
   EXPECT_EQ(json::parse(a.out)["algorithm"]["seed"], 5);
 }
 
-}  // namespace
+}  // namespace determinism_test

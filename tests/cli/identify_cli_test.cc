@@ -25,7 +25,7 @@
 #include "testing/cli_runner.h"
 #include "testing/test_util.h"
 
-namespace {
+namespace identify_cli_test {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -447,4 +447,4 @@ TEST(IdentifyHelp, HelpGoesToStdoutWithExitZero) {
               HasSubstr("--params FILE"));
 }
 
-}  // namespace
+}  // namespace identify_cli_test

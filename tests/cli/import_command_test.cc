@@ -22,7 +22,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace import_command_test {
 
 using ::railid::testing::ReadFile;
 using ::railid::testing::RunIdentify;
@@ -282,5 +282,5 @@ TEST(IdentifyImport, MissingRequiredOptionExitsTwo) {
   EXPECT_THAT(run.err, HasSubstr("--forces"));
 }
 
-}  // namespace
+}  // namespace import_command_test
 }  // namespace railid

@@ -26,7 +26,7 @@
 #include "testing/cli_runner.h"
 #include "testing/test_util.h"
 
-namespace {
+namespace malformed_input_test {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -575,4 +575,4 @@ TEST(MalformedInputTable, HasAtLeastFortyCasesOverEveryCommand) {
     EXPECT_GT(per_command[command], 0) << command;
 }
 
-}  // namespace
+}  // namespace malformed_input_test

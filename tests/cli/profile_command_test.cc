@@ -20,7 +20,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace profile_command_test {
 
 using nlohmann::json;
 using ::testing::HasSubstr;
@@ -211,5 +211,5 @@ TEST_F(ProfileCommand, BadOptionsExitTwoWithTheOptionNamed) {
   }
 }
 
-}  // namespace
+}  // namespace profile_command_test
 }  // namespace railid

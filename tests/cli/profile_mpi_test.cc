@@ -12,7 +12,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace profile_mpi_test {
 
 using ::testing::HasSubstr;
 using testing::RunResult;
@@ -103,5 +103,5 @@ TEST(IdentifyProfileMpi, ABadFreeNameIsReportedOnceAndNothingIsWritten) {
   EXPECT_FALSE(std::filesystem::exists(dir.Path("p.json")));
 }
 
-}  // namespace
+}  // namespace profile_mpi_test
 }  // namespace railid

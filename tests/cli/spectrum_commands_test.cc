@@ -16,7 +16,7 @@
 #include "testing/cli_runner.h"
 #include "testing/test_util.h"
 
-namespace {
+namespace spectrum_commands_test {
 
 using nlohmann::json;
 using ::railid::testing::RunIdentify;
@@ -307,4 +307,4 @@ INSTANTIATE_TEST_SUITE_P(Table,
                            return std::string(info.param.name);
                          });
 
-}  // namespace
+}  // namespace spectrum_commands_test

@@ -9,7 +9,7 @@
 #include "ceres/jet.h"
 
 namespace railid {
-namespace {
+namespace complex_test {
 
 constexpr double kTolerance = 1e-15;
 
@@ -53,5 +53,5 @@ TEST(Complex, JetDerivativeOfExpIsExp) {
   EXPECT_EQ(ToStd(e), ref);
 }
 
-}  // namespace
+}  // namespace complex_test
 }  // namespace railid

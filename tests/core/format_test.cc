@@ -14,7 +14,7 @@
 #include "railid/core/parse.h"
 
 namespace railid {
-namespace {
+namespace format_test {
 
 TEST(FormatNumber, IsPercentGWithTheGivenDigits) {
   EXPECT_EQ(FormatNumber(9.4e7), "9.4e+07");
@@ -61,5 +61,5 @@ TEST(Constants, ArePiAndItsDouble) {
   EXPECT_EQ(FormatNumber(kTwoPi, 17), "6.2831853071795862");
 }
 
-}  // namespace
+}  // namespace format_test
 }  // namespace railid

@@ -12,7 +12,7 @@
 #include <vector>
 
 namespace railid {
-namespace {
+namespace parallel_for_test {
 
 // A task whose result depends only on its index.
 double Work(int k) {
@@ -73,5 +73,5 @@ TEST(ParallelFor, RethrowsTheLowestFailingTaskForAnyThreadCount) {
   }
 }
 
-}  // namespace
+}  // namespace parallel_for_test
 }  // namespace railid

@@ -24,7 +24,7 @@
 #include "railid/vehicle/vehicle_modes.h"
 
 namespace railid {
-namespace {
+namespace characteristic_test {
 
 using Cx = std::complex<double>;
 constexpr double kTwoPi = 6.283185307179586;
@@ -595,5 +595,5 @@ TEST(Characteristic, ManchesterBallastedSpectrumIsStableAndPhysical) {
   EXPECT_EQ(checked, 2);
 }
 
-}  // namespace
+}  // namespace characteristic_test
 }  // namespace railid

@@ -15,7 +15,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace static_solution_test {
 
 constexpr double kTolerance = 1e-12;
 constexpr double kFormulationTolerance = 1e-10;
@@ -208,5 +208,5 @@ TEST(StaticSolution, RejectsUndampedTrackAtCriticalSpeed) {
   EXPECT_NO_THROW(CheckStaticSolvable(p, "p.json"));
 }
 
-}  // namespace
+}  // namespace static_solution_test
 }  // namespace railid

@@ -15,7 +15,7 @@
 #include "railid/workflows/simulate.h"
 
 namespace railid {
-namespace {
+namespace quantities_test {
 
 const std::string kManchester =
     RAILID_SOURCE_DIR "/datasets/params/manchester_ballasted.json";
@@ -176,5 +176,5 @@ TEST(CriticalSpeed, NoneBelowVcrAndFiniteAboveWithHeavyWheelsets) {
   EXPECT_LT(above.value, 1.5 * v_cr);
 }
 
-}  // namespace
+}  // namespace quantities_test
 }  // namespace railid

@@ -12,7 +12,7 @@
 #include "railid/design/quantity_functions.h"
 
 namespace railid {
-namespace {
+namespace quantity_table_test {
 
 QuantitySpec SpecOf(const QuantityInfo& info) {
   QuantitySpec q;
@@ -61,5 +61,5 @@ TEST(QuantityTable, SpeedIndependentEvaluationsAreOnce) {
   EXPECT_FALSE(SpeedDependent(QuantityEvaluation::kSpeedScan));
 }
 
-}  // namespace
+}  // namespace quantity_table_test
 }  // namespace railid

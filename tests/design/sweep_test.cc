@@ -11,7 +11,7 @@
 #include "railid/io/design_json.h"
 
 namespace railid {
-namespace {
+namespace sweep_test {
 
 TEST(Sweep, OneAndTwoThreadsGiveIdenticalResults) {
   const Study study = testing::SecondaryDampingStudy();
@@ -88,5 +88,5 @@ TEST(Sweep, BriefReportNamesTheBestPoint) {
                 "feasible)\n");
 }
 
-}  // namespace
+}  // namespace sweep_test
 }  // namespace railid

@@ -12,7 +12,7 @@
 #include "railid/design/sweep.h"
 
 namespace railid {
-namespace {
+namespace tune_test {
 
 TEST(Tune, TwoVariablesAtLeastAsGoodAsA50x50GridAndWithinOneCell) {
   const Study study = testing::SecondaryDampingStudy();
@@ -122,5 +122,5 @@ TEST(Tune, TerminationTextFromTheStages) {
   EXPECT_EQ(ToString(TuneTermination::kRoundoffLimited), "ROUNDOFF_LIMITED");
 }
 
-}  // namespace
+}  // namespace tune_test
 }  // namespace railid

@@ -13,7 +13,7 @@
 #include "testing/cli_runner.h"
 
 namespace railid {
-namespace {
+namespace mpi_map_mpi_test {
 
 // Far above the second a run takes, so that only a hang reaches it.
 constexpr double kTimeoutSeconds = 60.0;
@@ -70,5 +70,5 @@ TEST(MpiMap, AFailureOnRankOneIsRethrownOnRankZeroWithItsKind) {
   EXPECT_EQ(r.out, "runtime_error|out of range on rank 1\n");
 }
 
-}  // namespace
+}  // namespace mpi_map_mpi_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace task_map_test {
 
 constexpr int kTasks = 12;
 
@@ -119,5 +119,5 @@ TEST(ThreadMap, RejectsAThreadCountBelowOne) {
   EXPECT_THROW(ThreadMap(kTasks, 0, Work), InternalError);
 }
 
-}  // namespace
+}  // namespace task_map_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "railid/response/record.h"
 
 namespace railid {
-namespace {
+namespace fe_band_limited_test {
 
 // Least-squares Re{A e^{i 2 pi f t}} + a over the record: |A|.
 double Amplitude(const std::vector<double>& x, double fs, double f) {
@@ -90,5 +90,5 @@ TEST(SimulateFe, HonoursTheProfilesInterpolation) {
   }
 }
 
-}  // namespace
+}  // namespace fe_band_limited_test
 }  // namespace railid

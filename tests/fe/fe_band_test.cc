@@ -9,7 +9,7 @@
 #include <random>
 
 namespace railid {
-namespace {
+namespace fe_band_test {
 
 TEST(FeBand, CholeskySolvesLikeADenseSolver) {
   for (int b : {3, 5, 2}) {
@@ -35,5 +35,5 @@ TEST(FeBand, CholeskySolvesLikeADenseSolver) {
   }
 }
 
-}  // namespace
+}  // namespace fe_band_test
 }  // namespace railid

@@ -19,7 +19,7 @@
 #include "railid/track/green_function.h"
 
 namespace railid {
-namespace {
+namespace fe_engine_test {
 
 Parameters<double> Manchester() {
   return LoadParametersFile(RAILID_SOURCE_DIR
@@ -287,5 +287,5 @@ TEST(FeEngine, NoReflectionsFromTheWindowEndsReachTheVehicle) {
   RecordProperty("relative_difference", std::to_string(diff / peak));
 }
 
-}  // namespace
+}  // namespace fe_engine_test
 }  // namespace railid

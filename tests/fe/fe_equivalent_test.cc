@@ -11,7 +11,7 @@
 #include <cmath>
 
 namespace railid {
-namespace {
+namespace fe_equivalent_test {
 
 constexpr double kTwoPi = 6.283185307179586;
 // Closed forms evaluated in a different order: rounding only.
@@ -104,5 +104,5 @@ TEST(FeEquivalent, WeightedAverageIsTheLeastSquaresConstantFoundation) {
               kRoundingTolerance);
 }
 
-}  // namespace
+}  // namespace fe_equivalent_test
 }  // namespace railid

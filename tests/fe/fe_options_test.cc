@@ -11,7 +11,7 @@
 #include "railid/fe/fe_track.h"
 
 namespace railid {
-namespace {
+namespace fe_options_test {
 
 TEST(MeshRule, TenElementsPerShortestBendingWavelength) {
   Parameters<double> p;
@@ -39,5 +39,5 @@ TEST(MeshRule, TenElementsPerShortestBendingWavelength) {
   EXPECT_NEAR(dd.element_size * dd.elements_per_cell, 0.6, 1e-12);
 }
 
-}  // namespace
+}  // namespace fe_options_test
 }  // namespace railid

@@ -17,7 +17,7 @@
 #include "railid/response/record.h"
 
 namespace railid {
-namespace {
+namespace fe_record_test {
 
 Parameters<double> Manchester() {
   return LoadParametersFile(RAILID_SOURCE_DIR
@@ -190,5 +190,5 @@ TEST(SimulateFe, HalvingElementAndTimeStepChangesTheForceRmsBelowOnePermille) {
   }
 }
 
-}  // namespace
+}  // namespace fe_record_test
 }  // namespace railid

@@ -15,7 +15,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace fe_simulate_test {
 
 using ::testing::HasSubstr;
 
@@ -131,5 +131,5 @@ TEST(SimulateFeEngine, BadEngineOptionsExitTwoWithoutOutput) {
   }
 }
 
-}  // namespace
+}  // namespace fe_simulate_test
 }  // namespace railid

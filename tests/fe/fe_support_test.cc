@@ -12,7 +12,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace fe_support_test {
 
 using testing::CatchInputError;
 using ::testing::HasSubstr;
@@ -113,5 +113,5 @@ TEST(FeSupport, StiffnessPerMetreForTheMeshAndMarginRules) {
                    1.0 / (0.6 * (1 / 1.3e8 + 1 / 2.755e8 + 1 / 1.55e8)));
 }
 
-}  // namespace
+}  // namespace fe_support_test
 }  // namespace railid

@@ -11,7 +11,7 @@
 #include "railid/fe/fe_band.h"
 
 namespace railid {
-namespace {
+namespace fe_track_test {
 
 TEST(Hermite, ElementMatricesHaveRigidModesAndTheRightMass) {
   const double h = 0.3, EI = 1.2e7, mu = 120.0;
@@ -60,5 +60,5 @@ TEST(FeTrackWindow, MatricesAreShiftInvariantAndPointsInterpolate) {
   EXPECT_NEAR(w.Locate(0, 1.2).flexibility, 0.0, 1e-20);  // at a node
 }
 
-}  // namespace
+}  // namespace fe_track_test
 }  // namespace railid

@@ -19,7 +19,7 @@
 
 namespace railid {
 namespace fuzz {
-namespace {
+namespace fuzz_corpus_test {
 
 namespace fs = std::filesystem;
 
@@ -100,6 +100,6 @@ TEST(FuzzCorpusTest, SeedsAndRegressionsGiveOnlyInputErrors) {
   EXPECT_GT(inputs, 0);
 }
 
-}  // namespace
+}  // namespace fuzz_corpus_test
 }  // namespace fuzz
 }  // namespace railid

@@ -16,7 +16,7 @@
 #include "testing/harmonic_profile.h"
 
 namespace railid {
-namespace {
+namespace band_limited_fit_test {
 
 Dataset BandLimitedDataset() {
   Dataset d;
@@ -85,5 +85,5 @@ TEST(BandLimitedFit, RecoversTheTruthOnlyWhenReadBandLimited) {
   EXPECT_GT(worst_linear, 2e-3);
 }
 
-}  // namespace
+}  // namespace band_limited_fit_test
 }  // namespace railid

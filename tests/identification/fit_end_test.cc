@@ -18,7 +18,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace fit_end_test {
 
 using ::testing::HasSubstr;
 
@@ -125,5 +125,5 @@ TEST(FitEnd, LineProfileFitsTheLastWindow) {
   }
 }
 
-}  // namespace
+}  // namespace fit_end_test
 }  // namespace railid

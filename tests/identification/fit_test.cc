@@ -20,7 +20,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace fit_test {
 
 using ::testing::HasSubstr;
 using ::testing::StartsWith;
@@ -228,5 +228,5 @@ TEST(Fit, BadFreeNamesAndBandsAreInputErrors) {
               HasSubstr("outside its bounds"));
 }
 
-}  // namespace
+}  // namespace fit_test
 }  // namespace railid

@@ -16,7 +16,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace line_profile_test {
 
 using ::testing::HasSubstr;
 
@@ -196,5 +196,5 @@ TEST(LineProfile, FindsTheSoftSpotOfAnFeRecord) {
               o.step);
 }
 
-}  // namespace
+}  // namespace line_profile_test
 }  // namespace railid

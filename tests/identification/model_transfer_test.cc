@@ -15,7 +15,7 @@
 #include "railid/response/frf.h"
 
 namespace railid {
-namespace {
+namespace model_transfer_test {
 
 // Relative max-norm agreement of two formulations in double precision; the
 // block system is equilibrated, the 4 x 4 one is not, so a few digits of
@@ -74,5 +74,5 @@ TEST(ContactForceMatrixFixedVehicle, EqualsTheBlockSystemWithItsDerivatives) {
   }
 }
 
-}  // namespace
+}  // namespace model_transfer_test
 }  // namespace railid

@@ -16,7 +16,7 @@
 #include "testing/synthetic_dataset.h"
 
 namespace railid {
-namespace {
+namespace record_residual_test {
 
 Dataset ShortDataset(double duration) {
   return testing::SyntheticDataset(duration);
@@ -149,5 +149,5 @@ TEST(RecordResidual, GradientCheckerAcceptsTheJacobian) {
   }
 }
 
-}  // namespace
+}  // namespace record_residual_test
 }  // namespace railid

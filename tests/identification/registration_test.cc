@@ -20,7 +20,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace registration_test {
 
 using ::testing::HasSubstr;
 
@@ -207,11 +207,11 @@ TEST(Verdict, StrictFitOfMisregisteredRecordExitsFourWithResultWritten) {
   EXPECT_EQ(loose.exit_code, 0) << loose.err;
 }
 
-}  // namespace
+}  // namespace registration_test
 }  // namespace railid
 
 namespace railid {
-namespace {
+namespace registration_test {
 
 // The bundled noise-free record (50 m/s) cut to `seconds`, its profile
 // starting where the rear wheel stands at the first sample: no lead-in.
@@ -256,11 +256,11 @@ TEST(LeadIn, WithoutProjectionTheSameRecordIsReportedNotExplained) {
   EXPECT_THAT(s.BriefReport(), HasSubstr("start-up transient"));
 }
 
-}  // namespace
+}  // namespace registration_test
 }  // namespace railid
 
 namespace railid {
-namespace {
+namespace registration_test {
 
 // A misregistered record gives windows that are fitted (status ok) but not
 // explained, counted apart; the registered one none.
@@ -281,5 +281,5 @@ TEST(Verdict, LineProfileCountsNotExplainedWindowsApart) {
     EXPECT_EQ(w.verdict, FitVerdict::kNotExplained) << w.window.index;
 }
 
-}  // namespace
+}  // namespace registration_test
 }  // namespace railid

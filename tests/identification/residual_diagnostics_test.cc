@@ -22,7 +22,7 @@
 #include "testing/synthetic_dataset.h"
 
 namespace railid {
-namespace {
+namespace residual_diagnostics_test {
 
 // Acceptance item 4: recovered s against the equivalent continuous
 // stiffness of the discrete supports (fe_equivalent.h), relative.
@@ -245,5 +245,5 @@ TEST(ResidualDiagnostics, FeRecordGivesTheEquivalentStiffnessAndAMismatch) {
   EXPECT_FALSE(diag.flat);
 }
 
-}  // namespace
+}  // namespace residual_diagnostics_test
 }  // namespace railid

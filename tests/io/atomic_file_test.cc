@@ -16,7 +16,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace atomic_file_test {
 
 namespace fs = std::filesystem;
 using ::railid::testing::CatchInputError;
@@ -146,5 +146,5 @@ TEST_F(AtomicFileTest, ComparesPathsWhenFilesDoNotExistYet) {
   fs::current_path(previous);
 }
 
-}  // namespace
+}  // namespace atomic_file_test
 }  // namespace railid

@@ -13,7 +13,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace coverage_test {
 
 using ::railid::testing::AsInput;
 using ::railid::testing::CatchInputError;
@@ -122,5 +122,5 @@ TEST(RequireIrregularityCoverage, MissingIrregularityNamesThePurpose) {
                               Number(need.hi) + "] m")));
 }
 
-}  // namespace
+}  // namespace coverage_test
 }  // namespace railid

@@ -15,7 +15,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace csv_import_test {
 
 using ::railid::testing::CatchInputError;
 using ::railid::testing::TempDir;
@@ -338,5 +338,5 @@ TEST(ProfileGridCsvError, WrongColumnsAndRows) {
   ExpectGridError("x,r\n", "", {"found no data rows"});
 }
 
-}  // namespace
+}  // namespace csv_import_test
 }  // namespace railid

@@ -25,7 +25,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace dataset_json_test {
 
 using nlohmann::json;
 using ::railid::testing::AsInput;
@@ -478,5 +478,5 @@ TEST(LoadDatasetFile, OverflowingNumbersNameTheFieldAndUnit) {
   }
 }
 
-}  // namespace
+}  // namespace dataset_json_test
 }  // namespace railid

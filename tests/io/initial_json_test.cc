@@ -12,7 +12,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace initial_json_test {
 
 using ::testing::HasSubstr;
 
@@ -50,5 +50,5 @@ TEST(InitialConditions, RejectsUnknownCoordinatesWrongFormatAndNonNumbers) {
   EXPECT_THAT(e.what(), HasSubstr("extra"));
 }
 
-}  // namespace
+}  // namespace initial_json_test
 }  // namespace railid

@@ -22,7 +22,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace irregularity_json_test {
 
 using nlohmann::json;
 using ::testing::HasSubstr;
@@ -438,5 +438,5 @@ TEST(ProfileCsv, ErrorsNameLineColumnAndValue) {
   EXPECT_THAT(e.what(), HasSubstr("cannot open the file"));
 }
 
-}  // namespace
+}  // namespace irregularity_json_test
 }  // namespace railid

@@ -19,7 +19,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace json_input_test {
 
 using nlohmann::json;
 using ::railid::testing::CatchInputError;
@@ -313,5 +313,5 @@ TEST(DescribeJsonValue, ShortensLongValues) {
   EXPECT_THAT(shown, HasSubstr("..."));
 }
 
-}  // namespace
+}  // namespace json_input_test
 }  // namespace railid

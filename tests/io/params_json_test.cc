@@ -27,7 +27,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace params_json_test {
 
 using nlohmann::json;
 using ::railid::testing::CatchInputError;
@@ -382,5 +382,5 @@ TEST(ApplyParameterOverrides, SetsValuesAndValidatesThem) {
   EXPECT_THAT(not_a_number.detail(), HasSubstr("N s/m^2"));
 }
 
-}  // namespace
+}  // namespace params_json_test
 }  // namespace railid

@@ -17,7 +17,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace profile_interpolation_test {
 
 using ::testing::HasSubstr;
 
@@ -80,5 +80,5 @@ TEST(ProfileInterpolation, OtherValuesAreInputErrorsAtTheField) {
   EXPECT_THAT(e.what(), HasSubstr("\"sinc\""));
 }
 
-}  // namespace
+}  // namespace profile_interpolation_test
 }  // namespace railid

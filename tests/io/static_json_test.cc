@@ -14,7 +14,7 @@
 #include "railid/params/parameters.h"
 
 namespace railid {
-namespace {
+namespace static_json_test {
 
 const std::string kManchester = std::string(RAILID_SOURCE_DIR) +
                                 "/datasets/params/manchester_ballasted.json";
@@ -63,5 +63,5 @@ TEST(StaticSolutionToJson, NonFiniteIsAnInternalErrorNeverNull) {
   EXPECT_THROW(StaticSolutionToJson(sol, p), InternalError);
 }
 
-}  // namespace
+}  // namespace static_json_test
 }  // namespace railid

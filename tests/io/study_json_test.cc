@@ -12,7 +12,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace study_json_test {
 
 using ::railid::testing::CatchInputError;
 using ::railid::testing::TempDir;
@@ -142,5 +142,5 @@ TEST(StudyJson, DesignBoxCornersMustBeValidParameterSets) {
   EXPECT_THAT(e.what(), HasSubstr("corner"));
 }
 
-}  // namespace
+}  // namespace study_json_test
 }  // namespace railid

@@ -17,7 +17,7 @@
 #include "railid/irregularity/irregularity.h"
 
 namespace railid {
-namespace {
+namespace band_limited_profile_test {
 
 constexpr double kA = 1.3e-3, kLambda = 0.137, kPhi = 0.7;  // 0.73 Nyquist
 constexpr double kKappa = 2.0 * kPi / kLambda;
@@ -109,5 +109,5 @@ TEST(BandLimitedProfile, HeldPositionsTakeTheHoldValue) {
   EXPECT_EQ(slope[0], 0.0);
 }
 
-}  // namespace
+}  // namespace band_limited_profile_test
 }  // namespace railid

@@ -20,7 +20,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace irregularity_test {
 
 using ::testing::HasSubstr;
 
@@ -421,5 +421,5 @@ TEST(SampleIrregularity, NotesUnresolvedHarmonicAndDip) {
   EXPECT_THAT(notes[1], HasSubstr("dip"));
 }
 
-}  // namespace
+}  // namespace irregularity_test
 }  // namespace railid

@@ -23,7 +23,7 @@
 #include "railid/core/error.h"
 
 namespace railid {
-namespace {
+namespace spectra_test {
 
 constexpr double kPi = 3.14159265358979323846;
 // The 5-digit point values of physics-references.md 3.1-3.2 (rounding).
@@ -556,5 +556,5 @@ TEST(IrregularitySpectrumName, RejectsUnknownNames) {
   }
 }
 
-}  // namespace
+}  // namespace spectra_test
 }  // namespace railid

@@ -14,7 +14,7 @@
 #include <vector>
 
 namespace railid {
-namespace {
+namespace any_size_fft_test {
 
 using Cx = std::complex<double>;
 using LCx = std::complex<long double>;
@@ -285,5 +285,5 @@ TEST(AnySizeFft, PrimeFactorsAndFiveSmoothSizes) {
   EXPECT_EQ(FiveSmoothSize(6825), 6912u);  // 2^8 3^3
 }
 
-}  // namespace
+}  // namespace any_size_fft_test
 }  // namespace railid

@@ -13,7 +13,7 @@
 #include "railid/core/constants.h"
 
 namespace railid {
-namespace {
+namespace band_limited_test {
 
 TEST(BandLimitedInterpolant, PeriodicTrigonometricPolynomialIsExact) {
   // m = 240 (five-smooth), margin 0: the interpolant is the trigonometric
@@ -69,5 +69,5 @@ TEST(BandLimitedInterpolant, RolledOffKernelDecaysWithinTheMargin) {
   EXPECT_LT(beyond, 1e-13);
 }
 
-}  // namespace
+}  // namespace band_limited_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "testing/analytic_functions.h"
 
 namespace railid {
-namespace {
+namespace winding_test {
 
 using Cx = std::complex<double>;
 
@@ -264,5 +264,5 @@ TEST(WindingTest, TracesSplitWithoutChangingThePhase) {
   EXPECT_NEAR(trace.Reversed().Phase(), -trace.Phase(), 1e-12);
 }
 
-}  // namespace
+}  // namespace winding_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "testing/analytic_functions.h"
 
 namespace railid {
-namespace {
+namespace zero_finder_test {
 
 using Cx = std::complex<double>;
 // Zeros against their reference values (relative to max(1, |w|)).
@@ -357,5 +357,5 @@ TEST(ZeroFinderTest, DeterministicAndThreadSafe) {
   }
 }
 
-}  // namespace
+}  // namespace zero_finder_test
 }  // namespace railid

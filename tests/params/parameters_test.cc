@@ -12,7 +12,7 @@
 #include "ceres/jet.h"
 
 namespace railid {
-namespace {
+namespace parameters_test {
 
 constexpr double kTableTolerance = 5e-5;  // table values have 5-6 digits
 
@@ -96,5 +96,5 @@ TEST(Parameters, ContactOffsetsOfTheManchesterCoach) {
   EXPECT_NEAR(d.total_mass, 32000 + 2 * 2615 + 4 * 1813, 1e-9);
 }
 
-}  // namespace
+}  // namespace parameters_test
 }  // namespace railid

@@ -14,7 +14,7 @@
 #include "testing/harmonic_profile.h"
 
 namespace railid {
-namespace {
+namespace band_limited_record_test {
 
 double RmsDifference(const SynthesizedRecord& a, const SynthesizedRecord& b) {
   std::array<std::vector<double>, 4> d = a.dynamic_force;
@@ -67,5 +67,5 @@ TEST(BandLimitedRecord, MatchesTheRecordOfTheClosedFormProfile) {
   EXPECT_GT(linear_error, 1e-2);  // the attenuation the field is for
 }
 
-}  // namespace
+}  // namespace band_limited_record_test
 }  // namespace railid

@@ -28,7 +28,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace fast_frf_test {
 
 using Cx = std::complex<double>;
 
@@ -444,5 +444,5 @@ TEST(ContactForceEvaluator, OneEvaluatorServesConcurrentSweeps) {
   }
 }
 
-}  // namespace
+}  // namespace fast_frf_test
 }  // namespace railid

@@ -17,7 +17,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace frf_test {
 
 constexpr double kEquationTolerance = 1e-9;  // relative residual
 
@@ -272,5 +272,5 @@ TEST(ContactForceMatrixWithDerivative, MatchesCentralDifferences) {
   }
 }
 
-}  // namespace
+}  // namespace frf_test
 }  // namespace railid

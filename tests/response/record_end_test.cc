@@ -16,7 +16,7 @@
 #include "railid/response/record.h"
 
 namespace railid {
-namespace {
+namespace record_end_test {
 
 constexpr char kDataset[] = RAILID_SOURCE_DIR
     "/datasets/synthetic/manchester_ballasted_german_high_60ms_noise2.json";
@@ -96,5 +96,5 @@ TEST(RecordEnd, HeldExtensionChangesOnlyTheLastSamples) {
   }
 }
 
-}  // namespace
+}  // namespace record_end_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "railid/response/frf.h"
 
 namespace railid {
-namespace {
+namespace record_test {
 
 constexpr double kHarmonicTolerance = 1e-6;  // relative to |H_i| (issue)
 constexpr double kTableTolerance =
@@ -302,5 +302,5 @@ TEST(FastFftSize, IsTheSmallestFiveSmoothMultipleOfFour) {
   EXPECT_EQ(FastFftSize(100001), 102400u);  // 2^12 * 5^2
 }
 
-}  // namespace
+}  // namespace record_test
 }  // namespace railid

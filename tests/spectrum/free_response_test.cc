@@ -15,7 +15,7 @@
 #include "railid/vehicle/direct_vehicle.h"
 
 namespace railid {
-namespace {
+namespace free_response_test {
 
 constexpr double kInitialTolerance = 1e-9;
 constexpr double kResidualTolerance = 1e-7;  // relative to the force scale
@@ -122,5 +122,5 @@ TEST(FreeResponse, RestingVehicleStaysInStaticEquilibrium) {
   }
 }
 
-}  // namespace
+}  // namespace free_response_test
 }  // namespace railid

@@ -15,7 +15,7 @@
 #include "testing/track_fixtures.h"
 
 namespace railid {
-namespace {
+namespace moving_mass_spectrum_test {
 
 constexpr double kZeroTolerance = 1e-6;      // reference values have 9 digits
 constexpr double kBoundaryTolerance = 0.01;  // issue: mu* to 1 %
@@ -135,5 +135,5 @@ TEST(MovingMassSpectrum, StabilityBoundaryMatchesDDecomposition) {
   }
 }
 
-}  // namespace
+}  // namespace moving_mass_spectrum_test
 }  // namespace railid

@@ -18,7 +18,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace spectrum_test {
 
 constexpr double kSameZero = 1e-9;  // issue: both functions' zeros to 1e-9
 
@@ -175,5 +175,5 @@ TEST(Spectrum, NoFalseZeroOnTheCutOfASoftTrack) {
   }
 }
 
-}  // namespace
+}  // namespace spectrum_test
 }  // namespace railid

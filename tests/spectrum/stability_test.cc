@@ -12,7 +12,7 @@
 #include "railid/io/params_json.h"
 
 namespace railid {
-namespace {
+namespace stability_test {
 
 Parameters<double> Manchester() {
   return LoadParametersFile(RAILID_SOURCE_DIR
@@ -60,5 +60,5 @@ TEST(Stability, CriticalSpeedAboveTheTrackCriticalSpeed) {
   EXPECT_LT(r.critical_mode->w.real(), 0.05 * std::abs(r.critical_mode->w));
 }
 
-}  // namespace
+}  // namespace stability_test
 }  // namespace railid

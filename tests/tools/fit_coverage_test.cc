@@ -28,7 +28,7 @@
 extern char** environ;
 
 namespace railid {
-namespace {
+namespace fit_coverage_test {
 
 using nlohmann::json;
 using ::railid::testing::ReadFile;
@@ -230,5 +230,5 @@ TEST(FitCoverage, BadOptionsExitTwoWithoutWriting) {
   }
 }
 
-}  // namespace
+}  // namespace fit_coverage_test
 }  // namespace railid

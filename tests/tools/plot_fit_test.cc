@@ -25,7 +25,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plot_fit_test {
 
 using nlohmann::ordered_json;
 using ::railid::testing::ReadFile;
@@ -281,5 +281,5 @@ TEST(PlotFit, BadInputExitsTwoAndWritesNothing) {
   EXPECT_EQ(ReadFile(dataset), good_dataset);
 }
 
-}  // namespace
+}  // namespace plot_fit_test
 }  // namespace railid

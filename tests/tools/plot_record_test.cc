@@ -15,7 +15,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plot_record_test {
 
 using ::railid::testing::ReadFile;
 using ::railid::testing::TempDir;
@@ -132,5 +132,5 @@ TEST(PlotRecord, BadFileExitsWithCode2) {
             (std::set<std::string>{"bad.json", "short.json", "good.json"}));
 }
 
-}  // namespace
+}  // namespace plot_record_test
 }  // namespace railid

@@ -16,7 +16,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plot_study_test {
 
 using ::railid::testing::ReadFile;
 using ::railid::testing::RunIdentify;
@@ -92,5 +92,5 @@ TEST(PlotStudy, OtherFormatIsBadInputAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.Path("out")));
 }
 
-}  // namespace
+}  // namespace plot_study_test
 }  // namespace railid

@@ -25,7 +25,7 @@
 #include "testing/track_fixtures.h"
 
 namespace railid {
-namespace {
+namespace branch_points_test {
 
 using Cx = std::complex<double>;
 using CxL = std::complex<long double>;
@@ -424,5 +424,5 @@ TEST(BranchPoints, PinchPointsAreSingularRemovableOnesAreNot) {
   }
 }
 
-}  // namespace
+}  // namespace branch_points_test
 }  // namespace railid

@@ -25,7 +25,7 @@
 #include "testing/track_fixtures.h"
 
 namespace railid {
-namespace {
+namespace green_function_test {
 
 using Cx = std::complex<double>;
 using CxL = std::complex<long double>;
@@ -904,5 +904,5 @@ TEST(GreenFunction, ReceptanceMatrixUsesObservationMinusLoad) {
   }
 }
 
-}  // namespace
+}  // namespace green_function_test
 }  // namespace railid

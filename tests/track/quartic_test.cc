@@ -28,7 +28,7 @@
 #include <vector>
 
 namespace railid {
-namespace {
+namespace quartic_test {
 
 using Cx = std::complex<double>;
 using CxL = std::complex<long double>;
@@ -307,5 +307,5 @@ TEST(Quartic, BoundDetectsAWrongRoot) {
   EXPECT_LT(std::max(kTightTolerance, delta), 1e-10);
 }
 
-}  // namespace
+}  // namespace quartic_test
 }  // namespace railid

@@ -23,7 +23,7 @@
 #include "testing/track_fixtures.h"
 
 namespace railid {
-namespace {
+namespace root_continuation_test {
 
 using Cx = std::complex<double>;
 using CxL = std::complex<long double>;
@@ -460,5 +460,5 @@ TEST(RootContinuation, PolishedJetDerivativesMatchCentralDifferences) {
   }
 }
 
-}  // namespace
+}  // namespace root_continuation_test
 }  // namespace railid

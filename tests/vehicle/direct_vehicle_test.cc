@@ -9,7 +9,7 @@
 #include <string>
 
 namespace railid {
-namespace {
+namespace direct_vehicle_test {
 
 constexpr double kTolerance = 1e-12;
 
@@ -79,5 +79,5 @@ TEST(DirectVehicle, DofNames) {
   EXPECT_EQ(std::string(VehicleDofName(kCarbodyZ)), "z03");
 }
 
-}  // namespace
+}  // namespace direct_vehicle_test
 }  // namespace railid

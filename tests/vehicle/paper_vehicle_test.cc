@@ -14,7 +14,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace paper_vehicle_test {
 
 using ::railid::testing::UnsymmetricVehicle;
 
@@ -149,5 +149,5 @@ TEST(PaperVehicle, RigidRailStaticSolutionEqualsNewtonEuler) {
     EXPECT_NEAR(y(6 + i), q(i), kTolerance * std::abs(q(i)));
 }
 
-}  // namespace
+}  // namespace paper_vehicle_test
 }  // namespace railid

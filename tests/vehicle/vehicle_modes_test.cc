@@ -11,7 +11,7 @@
 #include "railid/io/params_json.h"
 
 namespace railid {
-namespace {
+namespace vehicle_modes_test {
 
 constexpr double kFrequencyTolerance = 2e-3;  // relative; table has 3-4 digits
 constexpr double kDampingTolerance = 2e-3;    // absolute
@@ -112,5 +112,5 @@ TEST(VehicleModes, BounceMatchesSeriesSpringEstimate) {
   EXPECT_TRUE(found);
 }
 
-}  // namespace
+}  // namespace vehicle_modes_test
 }  // namespace railid

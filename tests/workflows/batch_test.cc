@@ -14,7 +14,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace batch_test {
 
 using ::testing::HasSubstr;
 
@@ -142,5 +142,5 @@ TEST(Batch, StatusFollowsCeresTerminationType) {
   EXPECT_EQ(status(""), "failed");
 }
 
-}  // namespace
+}  // namespace batch_test
 }  // namespace railid

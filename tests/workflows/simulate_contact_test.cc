@@ -22,7 +22,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace simulate_contact_test {
 
 using ::testing::HasSubstr;
 
@@ -142,5 +142,5 @@ TEST(SimulateCommand, WarnsOfATensileRecordAndStrictRefusesIt) {
   EXPECT_FALSE(std::filesystem::exists(dir.Path("strict.json")));
 }
 
-}  // namespace
+}  // namespace simulate_contact_test
 }  // namespace railid

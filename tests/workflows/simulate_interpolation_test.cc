@@ -14,7 +14,7 @@
 #include "railid/workflows/simulate.h"
 
 namespace railid {
-namespace {
+namespace simulate_interpolation_test {
 
 constexpr const char* kManchester =
     RAILID_SOURCE_DIR "/datasets/params/manchester_ballasted.json";
@@ -68,5 +68,5 @@ TEST(Simulate, RecordsAndHonoursTheProfilesInterpolation) {
   EXPECT_GT(between, 1e3 * diff + 1.0);
 }
 
-}  // namespace
+}  // namespace simulate_interpolation_test
 }  // namespace railid

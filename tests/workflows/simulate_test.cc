@@ -23,7 +23,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace simulate_test {
 
 using testing::CatchInputError;
 using ::testing::HasSubstr;
@@ -424,5 +424,5 @@ TEST(BundledDatasets, CompressiveUnlessMarkedTensile) {
   EXPECT_EQ(tensile, 2);
 }
 
-}  // namespace
+}  // namespace simulate_test
 }  // namespace railid
