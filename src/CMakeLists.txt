@@ -49,6 +49,16 @@ function(railid_add_layer layer)
   set(RAILID_LAYERS ${RAILID_LAYERS} railid_${layer} PARENT_SCOPE)
 endfunction()
 
+# railid_unity_layer(<target>): with RAILID_UNITY_BUILD, compile the layer's
+# files in unity units of eight: json's, Ceres's and Eigen's templates are
+# parsed and instantiated once per unit instead of once per file, for a
+# fraction of the CPU (docs/performance.md). Helpers in the anonymous
+# namespaces of one layer's files must therefore have distinct names.
+function(railid_unity_layer target)
+  set_target_properties(${target} PROPERTIES
+    UNITY_BUILD ${RAILID_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)
+endfunction()
+
 railid_add_layer(core core)
 target_link_libraries(railid_core PUBLIC Eigen3::Eigen Threads::Threads)
 
@@ -64,15 +74,29 @@ target_link_libraries(railid_engines PUBLIC railid_model)
 railid_add_layer(inference identification design)
 target_link_libraries(railid_inference PUBLIC railid_engines railid_jet
   PRIVATE Ceres::ceres NLopt::nlopt_cxx)
+railid_unity_layer(railid_inference)
+# The record residual's Jet kernels stay units of their own: each is one of
+# the build's longest steps and needs most of its memory (docs/performance.md).
+set_source_files_properties(
+  ${CMAKE_CURRENT_SOURCE_DIR}/railid/identification/record_residual_jet_narrow.cc
+  ${CMAKE_CURRENT_SOURCE_DIR}/railid/identification/record_residual_jet_wide.cc
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 
 # JSON_DIAGNOSTICS changes nlohmann's messages (they name the JSON pointer)
 # and its layout: every unit that sees json must see it, hence PUBLIC.
 railid_add_layer(io io)
+railid_unity_layer(railid_io)
+# Combined with any other io unit, GCC 12 at -O3 reports a false
+# -Warray-bounds inside nlohmann::json's own set_parents() (JSON_DIAGNOSTICS);
+# alone it does not, and it is one of io's longest units anyway.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/railid/io/study_json.cc
+  PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_compile_definitions(railid_io PUBLIC JSON_DIAGNOSTICS=1)
 target_link_libraries(railid_io PUBLIC railid_inference nlohmann_json::nlohmann_json)
 
 railid_add_layer(workflows distributed workflows)
 target_link_libraries(railid_workflows PUBLIC railid_io)
+railid_unity_layer(railid_workflows)
 
 add_library(railid_railid INTERFACE)
 add_library(railid::railid ALIAS railid_railid)

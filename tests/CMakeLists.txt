@@ -14,8 +14,6 @@ set(RAILID_TESTS_MATCHING "" CACHE STRING "Build only the tests whose path below
 if(NOT RAILID_WITH_MPI)
   list(FILTER RAILID_TEST_SOURCES EXCLUDE REGEX "_mpi_test\\.cc$")
 endif()
-option(RAILID_UNITY_TESTS "Compile the test files of each folder of tests/ as one unit" ON)
-set(RAILID_UNITY_BATCH_SIZE 0 CACHE STRING "Test files per unity unit (0: the whole folder)")
 set(RAILID_TEST_MODULES)
 foreach(source ${RAILID_TEST_SOURCES})
   file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
@@ -49,7 +47,7 @@ foreach(module ${RAILID_TEST_MODULES})
   # test file therefore keeps its helpers in a namespace named after the
   # file, not an anonymous one, so that two files' helpers cannot collide.
   set_target_properties(${name} PROPERTIES
-    UNITY_BUILD ${RAILID_UNITY_TESTS} UNITY_BUILD_BATCH_SIZE ${RAILID_UNITY_BATCH_SIZE})
+    UNITY_BUILD ${RAILID_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 0)
   # The tests' own code is not what they time (benchmarks do that); at -O1
   # the template instantiations in them compile in about half the time.
   target_compile_options(${name} PRIVATE -O1)

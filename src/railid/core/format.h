@@ -22,6 +22,10 @@ inline std::string FormatMetres(double x, int significant = 6) {
   return FormatNumber(x, significant) + " m";
 }
 
+/// A name in a message, in double quotes: "s" (no escaping; for JSON string
+/// literals see io/json_input.cc).
+inline std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
+
 }  // namespace railid
 
 #endif  // RAILID_CORE_FORMAT_H_

@@ -30,7 +30,6 @@ struct CsvTable {
   std::vector<CsvRow> rows;
 };
 
-std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
 // Nine significant digits, enough to tell neighbouring samples apart.
 std::string LineWhere(std::size_t line) {

@@ -32,7 +32,6 @@ constexpr const char kParamsPointer[] = "/params";
 constexpr const char kWhat[] = "the dataset";
 
 // Six significant digits, as the parameter-file messages.
-std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
 const NumberSpec& SampleRateSpec() {
   static const NumberSpec spec{"sample rate", "Hz", NumberSign::kPositive};

@@ -10,7 +10,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json Number(double x) {
+ordered_json DesignNumber(double x) {
   if (std::isinf(x) && x > 0) return "none in range";
   if (!std::isfinite(x)) return nullptr;
   return x;
@@ -18,7 +18,7 @@ ordered_json Number(double x) {
 
 ordered_json Numbers(const std::vector<double>& xs) {
   ordered_json a = ordered_json::array();
-  for (double x : xs) a.push_back(Number(x));
+  for (double x : xs) a.push_back(DesignNumber(x));
   return a;
 }
 
@@ -80,7 +80,7 @@ ordered_json Header(const Study& study, const char* format) {
 
 ordered_json QuantityValueToJson(const QuantityValue& q) {
   ordered_json j;
-  j["value"] = Number(q.value);
+  j["value"] = DesignNumber(q.value);
   if (!q.speeds.empty()) {
     j["speeds"] = q.speeds;
     j["values"] = Numbers(q.values);
@@ -107,8 +107,8 @@ ordered_json TuneSummaryToJson(const Study& study, const TuneSummary& s) {
   j["variables"] = vars;
   ordered_json objective;
   objective["sense"] = study.objective.maximize ? "maximize" : "minimize";
-  objective["before"] = Number(s.before.objective);
-  objective["after"] = Number(s.after.objective);
+  objective["before"] = DesignNumber(s.before.objective);
+  objective["after"] = DesignNumber(s.after.objective);
   ordered_json terms = ordered_json::array();
   for (std::size_t t = 0; t < study.objective.terms.size(); ++t) {
     terms.push_back({{"quantity", s.before.terms[t].name},
@@ -123,9 +123,9 @@ ordered_json TuneSummaryToJson(const Study& study, const TuneSummary& s) {
     ordered_json e = Bounds(study.constraints[c]);
     e["quantity"] = s.before.constraints[c].name;
     e["before"] = QuantityValueToJson(s.before.constraints[c]);
-    e["before"]["violation"] = Number(s.before.violation[c]);
+    e["before"]["violation"] = DesignNumber(s.before.violation[c]);
     e["after"] = QuantityValueToJson(s.after.constraints[c]);
-    e["after"]["violation"] = Number(s.after.violation[c]);
+    e["after"]["violation"] = DesignNumber(s.after.violation[c]);
     constraints.push_back(e);
   }
   j["constraints"] = constraints;
@@ -138,9 +138,9 @@ ordered_json TuneSummaryToJson(const Study& study, const TuneSummary& s) {
                g = ordered_json::array(), feasible = ordered_json::array();
   for (const TuneHistoryEntry& h : s.history) {
     x.push_back(h.x);
-    f.push_back(Number(h.objective));
+    f.push_back(DesignNumber(h.objective));
     g.push_back(h.max_violation == -1e300 ? ordered_json(nullptr)
-                                          : Number(h.max_violation));
+                                          : DesignNumber(h.max_violation));
     feasible.push_back(h.feasible);
   }
   history["x"] = x;
@@ -203,7 +203,7 @@ ordered_json SweepSummaryToJson(const Study& study, const SweepSummary& s) {
     const CandidateEvaluation& b = s.points[s.best_index];
     j["best"] = {{"index", s.best_index},
                  {"x", b.x},
-                 {"objective", Number(b.objective)},
+                 {"objective", DesignNumber(b.objective)},
                  {"feasible", b.feasible}};
   }
   return j;

@@ -40,7 +40,6 @@ const char* const kKinds[] = {
 constexpr char kKindList[] =
     "\"spectrum\", \"harmonic\", \"dip\", \"joints\" or \"profile_file\"";
 
-std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
 std::vector<std::string> SpectrumNames() {
   std::vector<std::string> names;

@@ -42,7 +42,7 @@ std::string Shorten(std::string text) {
 // `s` as a JSON string literal, for keys in messages. Hand-written rather
 // than json(s).dump(): GCC 12 raises a false -Warray-bounds on constructing a
 // json string with JSON_DIAGNOSTICS.
-std::string Quoted(const std::string& s) {
+std::string JsonStringLiteral(const std::string& s) {
   std::string out = "\"";
   for (const char c : s) {
     const auto u = static_cast<unsigned char>(c);
@@ -97,7 +97,7 @@ class StrictSax : public json::json_sax_t {
     return Insert(x) != nullptr;
   }
   bool string(string_t& x) override {
-    // Built in place (see Quoted) to avoid GCC 12's false -Warray-bounds.
+    // Built in place (see JsonStringLiteral) to avoid GCC 12's false -Warray-bounds.
     json* slot = Insert(json(json::value_t::string));
     slot->get_ref<string_t&>() = std::move(x);
     return true;
@@ -118,7 +118,7 @@ class StrictSax : public json::json_sax_t {
     if (top.container->contains(key)) {
       error_.emplace(file_,
                      AppendPointer(top.pointer, key),
-                     "duplicate key " + Quoted(key) +
+                     "duplicate key " + JsonStringLiteral(key) +
                          " (each key may appear only once per object)");
       return false;
     }
@@ -314,7 +314,7 @@ std::string DescribeJsonValue(const json& value) {
       return value.dump();
     case json::value_t::string:
       return "the string " +
-             Shorten(Quoted(value.get_ref<const std::string&>()));
+             Shorten(JsonStringLiteral(value.get_ref<const std::string&>()));
     case json::value_t::array:
       return value.empty() ? "an empty array"
                            : "an array " + Shorten(value.dump());
@@ -343,14 +343,14 @@ void ReadObjectKeys(const json& value,
     }
     const std::string suggestion = ClosestName(item.key(), names);
     if (!suggestion.empty()) {
-      at.Fail("unknown key " + Quoted(item.key()) + " (did you mean " +
-              Quoted(suggestion) + "?)");
+      at.Fail("unknown key " + JsonStringLiteral(item.key()) + " (did you mean " +
+              JsonStringLiteral(suggestion) + "?)");
     }
     std::string allowed;
     for (const std::string& name : names) {
       allowed += (allowed.empty() ? "" : ", ") + name;
     }
-    at.Fail("unknown key " + Quoted(item.key()) + " in " + what +
+    at.Fail("unknown key " + JsonStringLiteral(item.key()) + " in " + what +
             "; the allowed keys are " + allowed);
   }
   std::vector<const KeySpec*> missing;
@@ -358,7 +358,7 @@ void ReadObjectKeys(const json& value,
     if (key.required && !value.contains(key.name)) missing.push_back(&key);
   }
   if (missing.empty()) return;
-  std::string message = "missing key " + Quoted(missing[0]->name);
+  std::string message = "missing key " + JsonStringLiteral(missing[0]->name);
   if (!missing[0]->hint.empty()) message += " (" + missing[0]->hint + ")";
   message += " in " + what;
   if (missing.size() > 1) {
@@ -395,7 +395,7 @@ double ReadNumberMember(const json& object,
   const JsonPath child = at.Child(key);
   const auto it = object.find(key);
   if (!object.is_object() || it == object.end()) {
-    child.Fail("missing key " + Quoted(key) + ": expected " +
+    child.Fail("missing key " + JsonStringLiteral(key) + ": expected " +
                ExpectedNumber(spec));
   }
   return ReadNumber(*it, child, spec);

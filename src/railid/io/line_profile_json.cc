@@ -10,34 +10,34 @@
 namespace railid {
 namespace {
 
-using json = nlohmann::ordered_json;
+using nlohmann::ordered_json;
 
 // NaN and infinities are not JSON: they become null.
-json Number(double x) { return std::isfinite(x) ? json(x) : json(); }
+ordered_json NumberOrNull(double x) { return std::isfinite(x) ? ordered_json(x) : ordered_json(); }
 
 
 }  // namespace
 
-json WindowResultToJson(const WindowResult& r) {
-  json out = json::object();
+ordered_json WindowResultToJson(const WindowResult& r) {
+  ordered_json out = ordered_json::object();
   out["index"] = r.window.index;
   out["x_start"] = r.window.x_start;
   out["x_end"] = r.window.x_end;
   out["samples"] = r.window.samples;
   out["status"] = ToString(r.status);
   if (!r.reason.empty()) out["reason"] = r.reason;
-  json start = json::object();
+  ordered_json start = ordered_json::object();
   for (std::size_t m = 0; m < r.names.size(); ++m)
-    start[r.names[m]] = Number(r.start[m]);
+    start[r.names[m]] = NumberOrNull(r.start[m]);
   out["start"] = std::move(start);
   if (r.status != WindowStatus::kOk) return out;
-  json estimates = json::object(), std_error = json::object(),
-       ci95 = json::object(), identifiable = json::object();
+  ordered_json estimates = ordered_json::object(), std_error = ordered_json::object(),
+       ci95 = ordered_json::object(), identifiable = ordered_json::object();
   for (std::size_t m = 0; m < r.names.size(); ++m) {
-    estimates[r.names[m]] = Number(r.estimate[m]);
-    std_error[r.names[m]] = Number(r.std_error[m]);
+    estimates[r.names[m]] = NumberOrNull(r.estimate[m]);
+    std_error[r.names[m]] = NumberOrNull(r.std_error[m]);
     ci95[r.names[m]] =
-        json::array({Number(r.ci95[m][0]), Number(r.ci95[m][1])});
+        ordered_json::array({NumberOrNull(r.ci95[m][0]), NumberOrNull(r.ci95[m][1])});
     identifiable[r.names[m]] = static_cast<bool>(r.identifiable[m]);
   }
   out["estimates"] = std::move(estimates);
@@ -45,14 +45,14 @@ json WindowResultToJson(const WindowResult& r) {
   out["ci95"] = std::move(ci95);
   out["identifiable"] = std::move(identifiable);
   out["fit_quality"] = {{"nrmse",
-                         json::array({Number(r.nrmse[0]),
-                                      Number(r.nrmse[1]),
-                                      Number(r.nrmse[2]),
-                                      Number(r.nrmse[3])})},
+                         ordered_json::array({NumberOrNull(r.nrmse[0]),
+                                      NumberOrNull(r.nrmse[1]),
+                                      NumberOrNull(r.nrmse[2]),
+                                      NumberOrNull(r.nrmse[3])})},
                         {"model_check", ToString(r.model_check)},
                         {"termination", r.termination.ToString()},
                         {"iterations", r.iterations},
-                        {"cost", Number(r.cost)}};
+                        {"cost", NumberOrNull(r.cost)}};
   out["verdict"] = ToString(r.verdict);
   if (!r.problems.empty()) out["problems"] = r.problems;
   out["method"] = ToString(r.method);
@@ -64,14 +64,14 @@ json WindowResultToJson(const WindowResult& r) {
   return out;
 }
 
-json LineProfileToJson(const LineProfileSummary& s,
+ordered_json LineProfileToJson(const LineProfileSummary& s,
                        const LineProfileOptions& o,
                        const Dataset& dataset) {
-  json out = json::object();
+  ordered_json out = ordered_json::object();
   out["format"] = kLineProfileFormat;
   out["dataset"] = dataset.file;
   if (!dataset.description.empty()) out["description"] = dataset.description;
-  json options = json::object();
+  ordered_json options = ordered_json::object();
   options["window_m"] = o.window;
   options["step_m"] = o.step;
   options["chain"] = o.chain;
@@ -94,7 +94,7 @@ json LineProfileToJson(const LineProfileSummary& s,
       "windows are fitted";
   out["v"] = dataset.params.v;
   out["dropped_tail_m"] = s.plan.dropped_tail_m;
-  json windows = json::array();
+  ordered_json windows = ordered_json::array();
   for (const WindowResult& r : s.windows)
     windows.push_back(WindowResultToJson(r));
   out["windows"] = std::move(windows);
@@ -111,23 +111,23 @@ std::string FitChainToJsonText(const Dataset& dataset,
                                const ProfilePlan& plan,
                                int chain_index,
                                const LineProfileOptions& options) {
-  json windows = json::array();
+  ordered_json windows = ordered_json::array();
   for (const WindowResult& r : FitChain(dataset, plan, chain_index, options))
     windows.push_back(WindowResultToJson(r));
   return windows.dump();
 }
 
-json LineProfileFromChainTexts(const ProfilePlan& plan,
+ordered_json LineProfileFromChainTexts(const ProfilePlan& plan,
                                const LineProfileOptions& options,
                                const Dataset& dataset,
                                const std::vector<std::string>& chains) {
   LineProfileSummary empty;
   empty.plan = plan;
-  json out = LineProfileToJson(empty, options, dataset);
-  json windows = json::array();
+  ordered_json out = LineProfileToJson(empty, options, dataset);
+  ordered_json windows = ordered_json::array();
   int ok = 0, bad_data = 0, failed = 0, fallbacks = 0, not_explained = 0;
   for (const std::string& text : chains) {
-    for (json& w : json::parse(text)) {
+    for (ordered_json& w : ordered_json::parse(text)) {
       const std::string status = w.at("status").get<std::string>();
       ok += status == ToString(WindowStatus::kOk);
       bad_data += status == ToString(WindowStatus::kBadData);

@@ -10,7 +10,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-ordered_json Complex(std::complex<double> z) {
+ordered_json ComplexToJson(std::complex<double> z) {
   RAILID_CHECK(std::isfinite(z.real()) && std::isfinite(z.imag()),
                "frf value " << z);
   return ordered_json::array({z.real(), z.imag()});
@@ -19,7 +19,7 @@ ordered_json Complex(std::complex<double> z) {
 template <typename Array>
 ordered_json ComplexArray(const Array& values) {
   ordered_json out = ordered_json::array();
-  for (const auto& z : values) out.push_back(Complex(z));
+  for (const auto& z : values) out.push_back(ComplexToJson(z));
   return out;
 }
 
@@ -49,7 +49,7 @@ ordered_json FrequencyResponsesToJson(
     f.push_back(r.frequency_hz);
     force.push_back(ComplexArray(r.contact_force));
     rail.push_back(ComplexArray(r.rail_deflection));
-    accel.push_back(Complex(r.carbody_acceleration));
+    accel.push_back(ComplexToJson(r.carbody_acceleration));
   }
   out["frequency_hz"] = f;
   out["contact_force"] = force;

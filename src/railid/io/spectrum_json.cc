@@ -21,7 +21,7 @@ double Finite(double x, const char* name) {
   return x;
 }
 
-ordered_json Complex(std::complex<double> z, const char* name) {
+ordered_json ComplexToJson(std::complex<double> z, const char* name) {
   return ordered_json::array({Finite(z.real(), name), Finite(z.imag(), name)});
 }
 
@@ -36,7 +36,7 @@ ordered_json Region(const Rectangle& r) {
 
 ordered_json ModeToJson(const CoupledMode& mode, bool with_shape) {
   ordered_json m;
-  m["w"] = Complex(mode.w, "w");
+  m["w"] = ComplexToJson(mode.w, "w");
   m["frequency_hz"] = Finite(mode.frequency_hz, "frequency_hz");
   m["damping_ratio"] = Finite(mode.damping_ratio, "damping_ratio");
   m["multiplicity"] = mode.multiplicity;
@@ -46,12 +46,12 @@ ordered_json ModeToJson(const CoupledMode& mode, bool with_shape) {
   if (!with_shape) return m;
   ordered_json shape;
   for (int d = 0; d < kVehicleDofs; ++d)
-    shape[VehicleDofName(d)] = Complex(mode.shape[d], "shape");
+    shape[VehicleDofName(d)] = ComplexToJson(mode.shape[d], "shape");
   m["shape"] = shape;
   ordered_json force = ordered_json::array(), rail = ordered_json::array();
   for (int i = 0; i < 4; ++i) {
-    force.push_back(Complex(mode.contact_force[i], "contact_force"));
-    rail.push_back(Complex(mode.rail_deflection[i], "rail_deflection"));
+    force.push_back(ComplexToJson(mode.contact_force[i], "contact_force"));
+    rail.push_back(ComplexToJson(mode.rail_deflection[i], "rail_deflection"));
   }
   m["contact_force"] = force;
   m["rail_deflection"] = rail;

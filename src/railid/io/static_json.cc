@@ -12,7 +12,7 @@ namespace {
 
 using nlohmann::ordered_json;
 
-double Finite(double x, const char* name) {
+double FiniteOutput(double x, const char* name) {
   RAILID_CHECK(std::isfinite(x), "static output " << name << " = " << x);
   return x;
 }
@@ -20,7 +20,7 @@ double Finite(double x, const char* name) {
 template <std::size_t N>
 ordered_json FiniteArray(const std::array<double, N>& x, const char* name) {
   ordered_json out = ordered_json::array();
-  for (double xi : x) out.push_back(Finite(xi, name));
+  for (double xi : x) out.push_back(FiniteOutput(xi, name));
   return out;
 }
 
@@ -57,20 +57,20 @@ ordered_json StaticSolutionToJson(const StaticSolution<double>& sol,
   out["body_points"] = FiniteArray(sol.body_points, "body_points");
   out["bogie"]["z0"] = FiniteArray(sol.bogie_z0, "bogie.z0");
   out["bogie"]["psi"] = FiniteArray(sol.bogie_psi, "bogie.psi");
-  out["carbody"]["z0"] = Finite(sol.carbody_z0, "carbody.z0");
-  out["carbody"]["psi"] = Finite(sol.carbody_psi, "carbody.psi");
-  out["total_weight"] = Finite(d.total_weight, "total_weight");
+  out["carbody"]["z0"] = FiniteOutput(sol.carbody_z0, "carbody.z0");
+  out["carbody"]["psi"] = FiniteOutput(sol.carbody_psi, "carbody.psi");
+  out["total_weight"] = FiniteOutput(d.total_weight, "total_weight");
   ordered_json& derived = out["derived"];
-  derived["EI"] = Finite(d.EI, "EI");
-  derived["rhoA"] = Finite(d.rhoA, "rhoA");
+  derived["EI"] = FiniteOutput(d.EI, "EI");
+  derived["rhoA"] = FiniteOutput(d.rhoA, "rhoA");
   derived["L"] = FiniteArray(d.L, "L");
-  derived["beta"] = Finite(d.beta, "beta");
-  derived["v_cr"] = Finite(d.v_cr, "v_cr");
-  derived["alpha"] = Finite(d.alpha, "alpha");
-  derived["zeta"] = Finite(d.zeta, "zeta");
-  derived["f_cut_hz"] = Finite(d.f_cut_hz, "f_cut_hz");
+  derived["beta"] = FiniteOutput(d.beta, "beta");
+  derived["v_cr"] = FiniteOutput(d.v_cr, "v_cr");
+  derived["alpha"] = FiniteOutput(d.alpha, "alpha");
+  derived["zeta"] = FiniteOutput(d.zeta, "zeta");
+  derived["f_cut_hz"] = FiniteOutput(d.f_cut_hz, "f_cut_hz");
   derived["static_track_stiffness"] =
-      Finite(d.static_track_stiffness, "static_track_stiffness");
+      FiniteOutput(d.static_track_stiffness, "static_track_stiffness");
   return out;
 }
 
