@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "fit_command.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -13,14 +11,16 @@
 #include <string>
 #include <vector>
 
+#include "common_flags.h"
 #include "fit_options.h"
 #include "output.h"
+#include "progress.h"
 #include "railid/core/error.h"
 #include "railid/identification/fit.h"
-#include "railid/workflows/fit_input.h"
-#include "railid/io/fit_json.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/dataset_json.h"
+#include "railid/io/fit_json.h"
+#include "railid/workflows/fit_input.h"
 
 namespace railid::cli {
 namespace {
@@ -70,14 +70,18 @@ void PrintReport(const std::string& report) {
 void Run(const Options& a) {
   CheckOutputPath(a.out_path, {a.dataset_path});
   FitOptions o = ToFitOptions(a.fit);
-  const bool progress = !a.quiet && (a.verbose || ::isatty(2));
-  if (progress) {
-    o.progress = [](const std::string& line) {
-      std::cerr << "identify fit: " << line << "\n";
+  ProgressLine progress("identify fit", a.quiet, a.verbose);
+  if (progress.enabled()) {
+    o.progress = [&progress](const std::string& line) {
+      if (line.rfind("note: ", 0) == 0) {
+        progress.Note(line);
+      } else {
+        progress.Update(line, /*event=*/true);
+      }
     };
   }
-  const Dataset dataset = WithFitFlags(
-      [&] { return LoadFitDataset(a.dataset_path, a.fit.start); });
+  const Dataset dataset =
+      WithFitFlags([&] { return LoadFitDataset(a.dataset_path, a.fit.start); });
   // Before the first line on stderr.
   WithFitFlags([&] { return CheckFitInputs(dataset, o); });
   if (!a.quiet) {
@@ -90,6 +94,7 @@ void Run(const Options& a) {
         dataset.params.v);
   }
   const FitSummary s = WithFitFlags([&] { return Fit(dataset, o); });
+  progress.Finish();
   // Even with -q: the estimate rests on a model outside its validity (the
   // same sentence is a note of the result).
   if (s.quality.min_contact.force < 0.0) {
@@ -104,7 +109,8 @@ void Run(const Options& a) {
   if (!a.quiet) {
     PrintReport(s.BriefReport());
     const std::string hint = RegistrationHint(s);
-    if (!hint.empty()) std::fprintf(stderr, "identify fit: hint: %s\n", hint.c_str());
+    if (!hint.empty())
+      std::fprintf(stderr, "identify fit: hint: %s\n", hint.c_str());
   }
   if (!a.plot_dir.empty()) {
     const std::string result_path = a.plot_dir + "/fit.json";
@@ -146,8 +152,7 @@ void AddFitCommand(CLI::App& app) {
       ->type_name("FILE");
   cmd->add_option("--plot", a->plot_dir, "Write fit.json and PNG plots to DIR")
       ->type_name("DIR");
-  cmd->add_flag("-v,--verbose", a->verbose, "Progress lines on stderr");
-  cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
+  AddQuietVerboseFlags(cmd, &a->quiet, &a->verbose);
   cmd->add_flag("--strict",
                 a->strict,
                 "Exit with code 4 when the verdict is \"not explained\" (the "

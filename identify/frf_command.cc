@@ -3,9 +3,12 @@
 
 #include <CLI/CLI.hpp>
 #include <cmath>
+#include <complex>
+#include <cstdio>
 #include <memory>
 #include <string>
 
+#include "common_flags.h"
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/io/params_json.h"
@@ -40,7 +43,8 @@ void RunFrf(const FrfOptions& o) {
   }
   for (double x : f)
     RequireInRange(x, 0.0, 1e6, "--freq", "frequencies in (0, 1e6) Hz");
-  const Parameters<double> p = LoadParametersFile(o.params_path);
+  const Parameters<double> p =
+      WithSpeed(LoadParametersFile(o.params_path), o.speed);
   if (!(p.v > 0.0)) {
     throw InputError(
         o.params_path,
@@ -63,6 +67,25 @@ void RunFrf(const FrfOptions& o) {
   }
   WriteResult(FrequencyResponsesToJson(responses, p).dump(2) + "\n",
               o.out_path);
+  if (!o.quiet) {
+    // The largest contact-force response, to see at a glance where the
+    // system resonates.
+    std::size_t peak = 0;
+    for (std::size_t k = 1; k < responses.size(); ++k) {
+      if (std::abs(responses[k].contact_force[0]) >
+          std::abs(responses[peak].contact_force[0]))
+        peak = k;
+    }
+    std::fprintf(stderr,
+                 "identify frf: %zu frequencies %g-%g Hz at v = %g m/s; "
+                 "largest |H_F1| %.4g N/m at %g Hz\n",
+                 responses.size(),
+                 f.front(),
+                 f.back(),
+                 p.v,
+                 std::abs(responses[peak].contact_force[0]),
+                 responses[peak].frequency_hz);
+  }
 }
 
 void AddFrfCommand(CLI::App& app) {
@@ -82,6 +105,8 @@ void AddFrfCommand(CLI::App& app) {
                   o->out_path,
                   "Write the JSON to FILE (atomically) instead of stdout")
       ->type_name("FILE");
+  AddQuietFlag(cmd, &o->quiet);
+  AddSpeedOption(cmd, &o->speed);
   cmd->callback([o]() { RunFrf(*o); });
 }
 

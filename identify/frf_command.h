@@ -21,6 +21,8 @@ struct FrfOptions {
   double f_max = 0.0;               ///< --fmax [Hz]
   int n = 0;                        ///< --n: linearly spaced points, fmin..fmax
   std::string out_path;             ///< --out ("" = stdout)
+  std::vector<double> speed;        ///< --v [m/s] (empty: the set's v)
+  bool quiet = false;               ///< -q: no summary on stderr
 };
 
 void AddFrfCommand(CLI::App& app);

@@ -8,6 +8,7 @@
 #include <exception>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "batch_command.h"
 #include "fit_command.h"
@@ -18,11 +19,13 @@
 #include "profile_command.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/core/names.h"
 #include "simulate_command.h"
 #include "spectrum_commands.h"
 #include "static_command.h"
 #include "sweep_command.h"
 #include "tune_command.h"
+#include "version.h"
 
 namespace {
 
@@ -40,6 +43,28 @@ int InternalError(const std::string& message) {
   return kExitInternalError;
 }
 
+// A first argument that is neither an option nor a subcommand: InputError
+// with the closest subcommand ("fitt": did you mean fit?) or the list.
+void CheckSubcommand(const CLI::App& app, int argc, char** argv) {
+  if (argc < 2 || argv[1][0] == '-') return;
+  const std::string given = argv[1];
+  std::vector<std::string> names;
+  for (const CLI::App* sub : app.get_subcommands({})) {
+    if (sub->check_name(given)) return;
+    names.push_back(sub->get_name());
+  }
+  const std::string hint = railid::SuggestName(given, names);
+  std::string list;
+  for (const std::string& name : names)
+    list += (list.empty() ? "" : ", ") + name;
+  throw railid::InputError(
+      "",
+      "subcommand",
+      "\"" + given + "\" is not a subcommand" +
+          (hint.empty() ? "" : " (did you mean " + hint + "?)") +
+          "; expected one of " + list);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -49,6 +74,9 @@ int main(int argc, char** argv) {
         "moving-frame solution, identification and design",
         "identify"};
     app.require_subcommand(1);
+    app.set_version_flag("--version",
+                         railid::cli::VersionText,
+                         "Version, commit, compiler and dependency versions");
     app.failure_message([](const CLI::App*, const CLI::Error& e) {
       return "identify: error: " + std::string(e.what()) +
              "\nRun with --help for more information.\n";
@@ -63,6 +91,7 @@ int main(int argc, char** argv) {
     railid::cli::AddImportCommand(app);
     railid::cli::AddTuneCommand(app);
     railid::cli::AddSweepCommand(app);
+    CheckSubcommand(app, argc, argv);
     try {
       app.parse(argc, argv);  // runs the chosen subcommand's callback
     } catch (const CLI::ParseError& e) {

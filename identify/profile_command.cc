@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "profile_command.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -15,15 +13,17 @@
 #include <utility>
 #include <vector>
 
+#include "common_flags.h"
 #include "fit_options.h"
 #include "option_names.h"
 #include "output.h"
+#include "progress.h"
 #include "railid/core/error.h"
 #include "railid/distributed/task_map.h"
+#include "railid/identification/line_profile.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/line_profile_json.h"
-#include "railid/identification/line_profile.h"
 
 namespace railid::cli {
 namespace {
@@ -182,12 +182,13 @@ void Run(const Options& a) {
                                 static_cast<double>(dataset.record.size()) /
                                 dataset.record.sample_rate);
   }
-  const bool progress = !a.quiet && (a.verbose || ::isatty(2));
+  ProgressLine progress("identify profile", a.quiet, a.verbose);
   const LineProfileSummary s = WithProfileFlags([&] {
     return FitLineProfile(dataset, o, a.threads, [&](const std::string& line) {
-      if (progress) std::cerr << "identify profile: " << line << "\n";
+      progress.Update(line, /*event=*/true);
     });
   });
+  progress.Finish();
   const nlohmann::ordered_json result = LineProfileToJson(s, o, dataset);
   if (!a.plot_dir.empty()) std::filesystem::create_directories(a.plot_dir);
   WriteResult(result.dump(2) + "\n", a.out_path);
@@ -280,8 +281,7 @@ void AddProfileCommand(CLI::App& app) {
                 a->mpi,
                 "Distribute the chains over the ranks of an MPI job "
                 "(mpirun -np P identify profile ... --mpi; MPI build only)");
-  cmd->add_flag("-v,--verbose", a->verbose, "Progress lines on stderr");
-  cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
+  AddQuietVerboseFlags(cmd, &a->quiet, &a->verbose);
   cmd->callback([a]() { Run(*a); });
 }
 

@@ -9,8 +9,10 @@
 #include <string>
 #include <vector>
 
+#include "common_flags.h"
 #include "option_names.h"
 #include "output.h"
+#include "progress.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
 #include "railid/data/band.h"
@@ -47,7 +49,27 @@ struct Options {
   std::string before = "zero";
   bool strict = false;
   bool quiet = false;
+  bool verbose = false;
 };
+
+// "FE: simulated 2.31 of 7.85 s (the record starts at 1.2 s), 29 %, 25 s
+// so far, ETA 61 s".
+std::string FeProgressText(const FeProgress& at, double elapsed_s) {
+  const double done = at.total > 0.0 ? at.simulated / at.total : 1.0;
+  const double eta = done > 0.0 ? elapsed_s * (1.0 - done) / done : NAN;
+  char text[200];
+  std::snprintf(text,
+                sizeof text,
+                "FE: simulated %.3f of %.3f s (the record starts at %.3f s), "
+                "%.0f %%, %s so far, ETA %s",
+                at.simulated,
+                at.total,
+                at.lead_in,
+                100.0 * done,
+                FormatDuration(elapsed_s).c_str(),
+                done > 0.0 ? FormatDuration(eta).c_str() : "?");
+  return text;
+}
 
 // The flag of each SimulateOptions field that names an error.
 const FieldFlags kSimulateFlags = {{"sample_rate", "--rate"},
@@ -201,10 +223,7 @@ void Run(const Options& a) {
   }
   Parameters<double> p = LoadParametersFile(a.params_path);
   p = ApplyParameterOverrides(p, a.set, "--set");
-  if (!a.speed.empty()) {
-    RequireInRange(a.speed[0], 0.0, 1e4, "--v", "a speed in (0, 1e4) m/s");
-    p.v = a.speed[0];
-  }
+  p = WithSpeed(p, a.speed);
   ParseEngine(a, p, &o);
   const IrregularityInput irregularity =
       LoadIrregularityFile(a.irregularity_path);
@@ -219,8 +238,15 @@ void Run(const Options& a) {
     o.description = "Synthetic record (identify simulate, " + engine + ") of " +
                     a.params_path + " on " + a.irregularity_path;
   }
+  ProgressLine progress("identify simulate", a.quiet, a.verbose);
+  if (progress.enabled() && o.engine == SimulationEngine::kFe) {
+    o.fe_progress = [&progress](const FeProgress& at) {
+      progress.Update(FeProgressText(at, progress.Elapsed()));
+    };
+  }
   const SimulationResult r = SimulateNamingFlags(
       p, a.params_path, irregularity, a.irregularity_path, o);
+  progress.Finish();
   const Dataset& d = r.dataset;
   if (r.min_contact.force < 0.0) {
     char what[320];
@@ -349,9 +375,7 @@ void AddSimulateCommand(CLI::App& app) {
                   "fe: support description (railid-fe-support/1: values, "
                   "segments along the track)")
       ->type_name("FILE");
-  cmd->add_option(
-         "--v", a->speed, "Speed [m/s] (overrides the parameter set's v)")
-      ->expected(1);
+  AddSpeedOption(cmd, &a->speed);
   cmd->add_option("--duration", a->duration, "Record length T [s]")
       ->capture_default_str();
   cmd->add_option("--rate", a->rate, "Sample rate [Hz]")->capture_default_str();
@@ -402,9 +426,7 @@ void AddSimulateCommand(CLI::App& app) {
   cmd->add_flag("--strict",
                 a->strict,
                 "Refuse (exit code 2) a record with a tensile contact force");
-  cmd->add_flag("-q,--quiet",
-                a->quiet,
-                "Nothing on stderr but errors and warnings");
+  AddQuietVerboseFlags(cmd, &a->quiet, &a->verbose);
   cmd->callback([a]() { Run(*a); });
 }
 

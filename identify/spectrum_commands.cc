@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "spectrum_commands.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 
+#include "common_flags.h"
 #include "output.h"
+#include "progress.h"
 #include "railid/core/error.h"
 #include "railid/io/initial_json.h"
 #include "railid/io/params_json.h"
@@ -39,7 +39,6 @@ void AddRegionOptions(CLI::App* cmd, RegionOptions* o) {
                   o->out_path,
                   "Write the JSON to FILE (atomically) instead of stdout")
       ->type_name("FILE");
-  cmd->add_flag("-q,--quiet", o->quiet, "No summary on stderr");
 }
 
 SpectrumOptions ToSpectrumOptions(const RegionOptions& o) {
@@ -70,16 +69,43 @@ void PrintModes(const Spectrum& s, const std::string& title) {
                "zeta",
                "mult",
                "w [1/s]");
-  for (const CoupledMode& m : s.modes) {
+  // A near-multiple root is one row, whether the finder separated its
+  // zeros or not (ClusterModes).
+  bool any_split = false;
+  for (const ModeCluster& c : ClusterModes(s)) {
+    const CoupledMode& m = s.modes[c.members.front()];
+    std::string note;
+    if (c.members.size() > 1) {
+      char text[96];
+      std::snprintf(text,
+                    sizeof text,
+                    "  (%zu zeros, split %.2g 1/s)",
+                    c.members.size(),
+                    c.split);
+      note = text;
+      any_split = true;
+    } else if (m.cluster) {
+      note = "  (unresolved cluster)";
+    } else if (c.multiplicity > 1) {
+      note =
+          "  (one zero of multiplicity " + std::to_string(c.multiplicity) + ")";
+    }
     std::fprintf(stderr,
                  "  %-16s %12.4f %10.4f %5d   %.6g %+.6gi%s\n",
                  m.name.c_str(),
                  m.frequency_hz,
                  m.damping_ratio,
-                 m.multiplicity,
+                 c.multiplicity,
                  m.w.real(),
                  m.w.imag(),
-                 m.cluster ? " (cluster)" : "");
+                 note.c_str());
+  }
+  if (any_split) {
+    std::fprintf(stderr,
+                 "  mult > 1: zeros within %g of each other (relative) are "
+                 "one near-multiple root, shown once; the JSON lists each "
+                 "zero\n",
+                 kNearMultipleRelative);
   }
   std::fprintf(
       stderr,
@@ -108,7 +134,8 @@ void PrintModes(const Spectrum& s, const std::string& title) {
 void RunModes(const RegionOptions& o) {
   CheckOutputPath(o.out_path, {o.params_path});
   const SpectrumOptions options = ToSpectrumOptions(o);
-  const Parameters<double> p = LoadParametersFile(o.params_path);
+  const Parameters<double> p =
+      WithSpeed(LoadParametersFile(o.params_path), o.speed);
   const Spectrum s = ComputeSpectrum(p, options);
   WriteResult(ModesToJson(s, p).dump(2) + "\n", o.out_path);
   if (!o.quiet)
@@ -132,13 +159,15 @@ void RunStability(const StabilityCommandOptions& o) {
   options.v_max = o.v_max;
   options.steps = o.steps;
   const Parameters<double> p = LoadParametersFile(o.region.params_path);
-  const bool show = !o.region.quiet && isatty(2);
+  ProgressLine progress("identify stability", o.region.quiet, o.verbose);
   const StabilityResult r =
       ComputeStability(p, options, [&](int done, int total) {
-        if (show)
-          std::fprintf(stderr, "\r  stability: %d/%d speeds", done, total);
+        progress.Update(std::to_string(done) + "/" + std::to_string(total) +
+                            " speeds, " + FormatDuration(progress.Elapsed()) +
+                            " so far",
+                        /*event=*/true);
       });
-  if (show) std::fprintf(stderr, "\n");
+  progress.Finish();
   WriteResult(StabilityToJson(r).dump(2) + "\n", o.region.out_path);
   if (o.region.quiet) return;
   for (const StabilityPoint& point : r.points) {
@@ -169,7 +198,8 @@ void RunFree(const FreeCommandOptions& o) {
     throw InputError(
         "", "--duration/--rate", "more than 1e6 samples requested");
   }
-  const Parameters<double> p = LoadParametersFile(o.region.params_path);
+  const Parameters<double> p =
+      WithSpeed(LoadParametersFile(o.region.params_path), o.region.speed);
   const InitialConditions initial = LoadInitialConditionsFile(o.initial_path);
   const Spectrum s = ComputeSpectrum(p, options);
   const FreeResponse r = ComputeFreeResponse(p, s, initial, o.duration, o.rate);
@@ -191,6 +221,8 @@ void AddSpectrumCommands(CLI::App& app) {
                          "Every complex eigenfrequency in a band, certified by "
                          "a winding count (railid-modes/1)");
   AddRegionOptions(cmd, modes.get());
+  AddQuietFlag(cmd, &modes->quiet);
+  AddSpeedOption(cmd, &modes->speed);
   cmd->callback([modes]() { RunModes(*modes); });
 
   auto stability = std::make_shared<StabilityCommandOptions>();
@@ -198,6 +230,7 @@ void AddSpectrumCommands(CLI::App& app) {
                            "Modes versus speed (root locus) and the critical "
                            "speed (railid-stability/1)");
   AddRegionOptions(cmd, &stability->region);
+  AddQuietVerboseFlags(cmd, &stability->region.quiet, &stability->verbose);
   cmd->add_option("--vmin", stability->v_min, "First speed [m/s]")->required();
   cmd->add_option("--vmax", stability->v_max, "Last speed [m/s]")->required();
   cmd->add_option(
@@ -208,6 +241,8 @@ void AddSpectrumCommands(CLI::App& app) {
   cmd = app.add_subcommand(
       "free", "The paper's closed-form free response (railid-free/1)");
   AddRegionOptions(cmd, &free->region);
+  AddQuietFlag(cmd, &free->region.quiet);
+  AddSpeedOption(cmd, &free->region.speed);
   cmd->add_option("--initial",
                   free->initial_path,
                   "Initial conditions (railid-initial/1)")

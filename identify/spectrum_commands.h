@@ -7,6 +7,7 @@
 
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -27,6 +28,8 @@ struct RegionOptions {
   std::string out_path;
   /// -q: no summary on stderr.
   bool quiet = false;
+  /// --v: the speed [m/s] instead of the parameter set's (empty: its v).
+  std::vector<double> speed;
 };
 
 /// Options of `identify stability`.
@@ -35,6 +38,7 @@ struct StabilityCommandOptions {
   double v_min = 0.0;    ///< --vmin [m/s]
   double v_max = 100.0;  ///< --vmax [m/s]
   int steps = 11;        ///< --steps, speeds on the grid
+  bool verbose = false;  ///< -v: a progress line per speed
 };
 
 /// Options of `identify free`.

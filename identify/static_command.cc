@@ -9,6 +9,7 @@
 #include <ostream>
 #include <string>
 
+#include "common_flags.h"
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/coupled/static_solution.h"
@@ -73,14 +74,15 @@ void AddStaticCommand(CLI::App& app) {
                   "Write the JSON to FILE (replaced atomically) instead of "
                   "stdout")
       ->type_name("FILE");
-  cmd->add_flag(
-      "-q,--quiet", options->quiet, "Do not print the summary table on stderr");
+  AddQuietFlag(cmd, &options->quiet);
+  AddSpeedOption(cmd, &options->speed);
   cmd->callback([options]() { RunStatic(*options); });
 }
 
 void RunStatic(const StaticOptions& options) {
   CheckOutputPath(options.out_path, {options.params_path});
-  const Parameters<double> p = LoadParametersFile(options.params_path);
+  const Parameters<double> p =
+      WithSpeed(LoadParametersFile(options.params_path), options.speed);
   CheckStaticSolvable(p, options.params_path);
   const StaticSolution<double> sol = SolveStaticPaper(p);
   const std::string text = StaticSolutionToJson(sol, p).dump(2) + "\n";

@@ -6,6 +6,7 @@
 #define IDENTIFY_STATIC_COMMAND_H_
 
 #include <string>
+#include <vector>
 
 namespace CLI {
 class App;
@@ -21,6 +22,8 @@ struct StaticOptions {
   std::string out_path;
   /// -q: no human-readable summary on stderr.
   bool quiet = false;
+  /// --v: the speed [m/s] instead of the parameter set's (empty: its v).
+  std::vector<double> speed;
 };
 
 /// Registers the `static` subcommand on `app`; it runs RunStatic when chosen.

@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: MIT
 #include "sweep_command.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "common_flags.h"
 #include "option_names.h"
 #include "output.h"
+#include "progress.h"
 #include "railid/core/error.h"
 #include "railid/design/sweep.h"
 #include "railid/io/design_json.h"
@@ -64,14 +64,12 @@ void Run(const Options& o) {
   }
   for (const std::string& g : o.grid) options.axes.push_back(ParseAxis(g));
   const Study study = LoadStudyFile(o.study_path);
-  const bool tty = ::isatty(2);
-  if (!o.quiet && (tty || o.verbose)) {
-    options.progress = [tty](int done, int total) {
-      if (tty) {
-        std::fprintf(stderr, "\ridentify sweep: %d/%d points", done, total);
-      } else if (done % 50 == 0 || done == total) {
-        std::fprintf(stderr, "identify sweep: %d/%d points\n", done, total);
-      }
+  ProgressLine progress("identify sweep", o.quiet, o.verbose);
+  if (progress.enabled()) {
+    options.progress = [&progress](int done, int total) {
+      progress.Update(std::to_string(done) + "/" + std::to_string(total) +
+                      " points, " + FormatDuration(progress.Elapsed()) +
+                      " so far");
     };
   }
   SweepSummary s;
@@ -80,7 +78,7 @@ void Run(const Options& o) {
   } catch (const InputError& e) {
     throw WithFlags(e, kFieldFlags);
   }
-  if (options.progress && tty) std::fprintf(stderr, "\n");
+  progress.Finish();
   const std::string text = SweepSummaryToJson(study, s).dump(1) + "\n";
   WriteResult(text, o.out_path);
   if (!o.quiet)
@@ -116,8 +114,7 @@ void AddSweepCommand(CLI::App& app) {
                   o->plot_dir,
                   "Write sweep.json and contour maps (PNG) to DIR")
       ->type_name("DIR");
-  cmd->add_flag("-v,--verbose", o->verbose, "Progress lines on stderr");
-  cmd->add_flag("-q,--quiet", o->quiet, "Nothing on stderr but errors");
+  AddQuietVerboseFlags(cmd, &o->quiet, &o->verbose);
   cmd->callback([o]() { Run(*o); });
 }
 

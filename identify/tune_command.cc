@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "tune_command.h"
 
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <cmath>
 #include <cstdio>
@@ -11,7 +9,9 @@
 #include <memory>
 #include <string>
 
+#include "common_flags.h"
 #include "output.h"
+#include "progress.h"
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/design/tune.h"
@@ -33,29 +33,24 @@ struct Options {
 void Run(const Options& o) {
   CheckOutputPath(o.out_path, {o.study_path});
   const Study study = LoadStudyFile(o.study_path);
-  const bool tty = ::isatty(2);
   TuneOptions options;
-  if (!o.quiet && (tty || o.verbose)) {
-    options.progress = [tty](int done, int total, double best, bool ok) {
-      if (tty) {
-        std::fprintf(stderr,
-                     "\ridentify tune: %d/%d evaluations, best %.6g%s",
-                     done,
-                     total,
-                     best,
-                     ok ? "" : " (infeasible)");
-      } else if (done % 100 == 0) {
-        std::fprintf(stderr,
-                     "identify tune: %d/%d evaluations, best %.6g%s\n",
-                     done,
-                     total,
-                     best,
-                     ok ? "" : " (infeasible)");
-      }
+  ProgressLine progress("identify tune", o.quiet, o.verbose);
+  if (progress.enabled()) {
+    options.progress = [&progress](int done, int total, double best, bool ok) {
+      char line[160];
+      std::snprintf(line,
+                    sizeof line,
+                    "%d/%d evaluations, best objective %.6g%s, %s so far",
+                    done,
+                    total,
+                    best,
+                    ok ? "" : " (no feasible point yet)",
+                    FormatDuration(progress.Elapsed()).c_str());
+      progress.Update(line);
     };
   }
   const TuneSummary s = Tune(study, options);
-  if (options.progress && tty) std::fprintf(stderr, "\n");
+  progress.Finish();
   const std::string text = TuneSummaryToJson(study, s).dump(1) + "\n";
   WriteResult(text, o.out_path);
   if (!o.quiet)
@@ -105,8 +100,7 @@ void AddTuneCommand(CLI::App& app) {
                   o->plot_dir,
                   "Write tune.json and PNG plots (convergence) to DIR")
       ->type_name("DIR");
-  cmd->add_flag("-v,--verbose", o->verbose, "Progress lines on stderr");
-  cmd->add_flag("-q,--quiet", o->quiet, "Nothing on stderr but errors");
+  AddQuietVerboseFlags(cmd, &o->quiet, &o->verbose);
   cmd->callback([o]() { Run(*o); });
 }
 

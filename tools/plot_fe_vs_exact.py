@@ -6,11 +6,12 @@
 
 EXACT.json and FE.json are railid-dataset/1 files of the same record
 (`identify simulate` with --engine exact and --engine fe, the same
-parameters, irregularity, --x0, --rate and --duration). Two panels:
-  1. the contact force F_i of one wheel [kN] from both engines versus time
-     t = n / sample_rate [s] over the window (default: the whole record), and
-     their difference [kN] on a second axis;
-  2. the one-sided PSDs [N^2/Hz] of both dynamic forces (mean removed) and of
+parameters, irregularity, --x0, --rate and --duration). Three panels:
+  1. the contact force F_i of one wheel [kN] from both engines overlaid,
+     versus time t = n / sample_rate [s] over the window (default: the whole
+     record);
+  2. their difference FE - exact [kN] on its own panel and scale;
+  3. the one-sided PSDs [N^2/Hz] of both dynamic forces (mean removed) and of
      the difference, log-log, by Welch's method (Hann window, 50 % overlap,
      segments of the largest power of two not above n/8, at most 4096).
 The title gives rms(FE - exact) / rms(exact dynamic) for every wheel.
@@ -20,13 +21,15 @@ or malformed file, records that do not match, bad option), 3 failure while
 drawing or writing.
 """
 import argparse
-import json
 import math
 import os
 import sys
 import tempfile
 
 import numpy as np
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from plot_output import load_json  # noqa: E402
 
 FORMAT = "railid-dataset/1"
 PROG = "plot_fe_vs_exact"
@@ -38,12 +41,9 @@ class BadInput(Exception):
 
 def load(path):
     try:
-        with open(path, encoding="utf-8") as f:
-            doc = json.load(f)
-    except (OSError, ValueError) as e:
-        raise BadInput(f"{path}: {e}")
-    if not isinstance(doc, dict) or doc.get("format") != FORMAT:
-        raise BadInput(f"{path}: /format: expected \"{FORMAT}\"")
+        doc = load_json(path, FORMAT)
+    except ValueError as e:
+        raise BadInput(str(e))
     record = doc.get("record")
     if not isinstance(record, dict):
         raise BadInput(f"{path}: /record: missing")
@@ -124,27 +124,37 @@ def main(argv):
             rel.append(np.sqrt(np.mean((fe[i] - exact[i]) ** 2) / np.mean(dyn ** 2)))
         i = args.wheel - 1
         sel = (t >= lo) & (t <= hi)
-        fig, (a1, a2) = plt.subplots(2, 1, figsize=(8, 6.5))
+        fig, (a1, a3, a2) = plt.subplots(
+            3, 1, figsize=(8, 9), gridspec_kw={"height_ratios": [3, 2, 3]})
         a1.plot(t[sel], exact[i][sel] / 1e3, lw=1.2, label="exact engine")
         a1.plot(t[sel], fe[i][sel] / 1e3, lw=0.8, ls="--", label="finite elements")
         a1.set_xlabel("t [s]")
         a1.set_ylabel(f"F{args.wheel} [kN]")
-        b1 = a1.twinx()
-        b1.plot(t[sel], (fe[i][sel] - exact[i][sel]) / 1e3, color="C3", lw=0.6,
-                label="FE - exact")
-        b1.set_ylabel("FE - exact [kN]", color="C3")
-        h1, l1 = a1.get_legend_handles_labels()
-        h2, l2 = b1.get_legend_handles_labels()
-        a1.legend(h1 + h2, l1 + l2, loc="upper right", fontsize=8)
+        a1.set_title(f"wheel {args.wheel}: contact force, both engines overlaid",
+                     fontsize=9)
+        a1.legend(loc="upper right", fontsize=8)
+        a1.grid(True, lw=0.3)
+        # The difference on its own panel and scale: drawn over the forces it
+        # would be either invisible or misread as a force.
+        diff = (fe[i][sel] - exact[i][sel]) / 1e3
+        a3.plot(t[sel], diff, color="C3", lw=0.7)
+        a3.axhline(0.0, color="k", lw=0.5)
+        a3.set_xlabel("t [s]")
+        a3.set_ylabel("FE - exact [kN]")
+        a3.set_title(f"difference: rms {np.sqrt(np.mean(diff ** 2)):.3g} kN = "
+                     f"{100 * rel[i]:.2f} % of the exact dynamic force's rms",
+                     fontsize=9)
+        a3.grid(True, lw=0.3)
         for series, label in ((exact[i], "exact"), (fe[i], "finite elements"),
                               (fe[i] - exact[i], "FE - exact")):
             f, p = welch(series, fs)
             a2.loglog(f[1:], p[1:], lw=0.9, label=label)
         a2.set_xlabel("f [Hz]")
         a2.set_ylabel("PSD [N$^2$/Hz]")
+        a2.set_title("one-sided PSDs (Welch, Hann, 50 % overlap)", fontsize=9)
         a2.legend(fontsize=8)
         a2.grid(True, which="both", lw=0.3)
-        fig.suptitle("rms(FE - exact) / rms(exact dynamic): " +
+        fig.suptitle("rms(FE - exact) / rms(exact dynamic):\n" +
                      ", ".join(f"wheel {k + 1} {100 * r:.2f} %" for k, r in enumerate(rel)),
                      fontsize=9)
         fig.tight_layout()

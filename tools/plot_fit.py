@@ -33,7 +33,10 @@ PNGs into DIR:
                        is applied to both records, so the bias cancels in
                        the comparison. Bins where S_{r_c r_c} is below 1e-10
                        of its maximum carry no excitation and are left out;
-  cost_history.png     the cost 0.5 sum e^2 [N^2] per iteration, log y;
+  cost_history.png     the cost 0.5 sum e^2 per iteration, log y, one panel
+                       per Ceres stage (model.json's cost_stages): the
+                       band-power stage's cost is dimensionless, the record
+                       stage's in N^2, so they never share an axis;
   correlation.png      the correlation matrix of the estimates, with numbers.
 
 Nothing is written unless every input is valid; then the figures are drawn
@@ -48,7 +51,8 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_output import write_all  # noqa: E402
+from plot_cost import draw_cost, load_stages  # noqa: E402
+from plot_output import no_data, wrap, write_all  # noqa: E402
 
 import numpy as np
 
@@ -344,7 +348,7 @@ def draw_time(plt, d, model, fit, title):
         top.set_xlabel("carbody centre x0 + v t [m]", fontsize=8)
     span = (f"t in [{t[lo]:.3g}, {t[hi - 1]:.3g}] s of [0, {duration:.3g}] s"
             if (lo, hi) != (0, n) else f"the whole record, {duration:.3g} s")
-    fig.suptitle(f"{title}\nmeasured and fitted contact forces (compression +), {span}",
+    fig.suptitle(f"{wrap(title)}\nmeasured and fitted contact forces (compression +), {span}",
                  fontsize=10)
     fig.tight_layout()
     return fig
@@ -372,17 +376,10 @@ def draw_spectrum(plt, d, model, fit, title):
         ax.legend(fontsize=7)
     for ax in axes[-1]:
         ax.set_xlabel("frequency f [Hz]")
-    fig.suptitle(f"{title}\nWelch: Hann, 50 % overlap, {length} samples per segment "
+    fig.suptitle(f"{wrap(title, 90)}\nWelch: Hann, 50 % overlap, {length} samples per segment "
                  f"({fmin:.3g} Hz resolution)", fontsize=10)
     fig.tight_layout()
     return fig
-
-
-def no_data(ax, text):
-    ax.text(0.5, 0.5, text, ha="center", va="center", transform=ax.transAxes,
-            fontsize=11, color="0.4", wrap=True)
-    ax.set_xticks([])
-    ax.set_yticks([])
 
 
 def draw_transfer(plt, d, model, fit, title):
@@ -393,7 +390,7 @@ def draw_transfer(plt, d, model, fit, title):
         fig, ax = plt.subplots(figsize=(10, 4))
         no_data(ax, "no irregularity in the dataset: H_i = S_rF / S_rr cannot be estimated"
                 if d["profile"] is None else "v = 0: the irregularity does not excite the record")
-        fig.suptitle(title, fontsize=10)
+        fig.suptitle(wrap(title), fontsize=10)
         return fig
     x_start, dx, values = d["profile"]
     grid = x_start + dx * np.arange(len(values))
@@ -453,9 +450,9 @@ def draw_transfer(plt, d, model, fit, title):
             ax_c.set_ylabel("coherence $\\gamma^2$")
             ax_m.legend(fontsize=7)
             ax_c.legend(fontsize=7)
-    fig.suptitle(f"{title}\n$\\hat H_i(f) = S_{{r_c F_i}} / S_{{r_c r_c}}$, "
+    fig.suptitle(f"{wrap(title, 110)}\n$\\hat H_i(f) = S_{{r_c F_i}} / S_{{r_c r_c}}$, "
                  f"$r_c(t) = r(x_0 + v t)$ "
-                 f"at the carbody centre; Welch, Hann, 50 % overlap, {length} samples per "
+                 f"at the carbody centre;\nWelch, Hann, 50 % overlap, {length} samples per "
                  f"segment ({rate / length:.3g} Hz), $n_d$ = {n_d} segments", fontsize=10)
     fig.text(0.5, 0.005,
              "The same estimator is applied to the measured and to the model record, so its "
@@ -464,37 +461,6 @@ def draw_transfer(plt, d, model, fit, title):
              "same in rad; the phase is shown with the wheel's own delay L_i / v removed.",
              ha="center", va="bottom", fontsize=8, color="0.25")
     fig.tight_layout(rect=(0, 0.045, 1, 1))
-    return fig
-
-
-def draw_cost(plt, fit, title):
-    fig, ax = plt.subplots(figsize=(8, 5))
-    history = np.asarray(fit["cost_history"], dtype=float)
-    k = np.arange(len(history))
-    keep = np.isfinite(history) & (history > 0)
-    if np.any(keep):
-        ax.semilogy(k[keep], history[keep], marker="o", ms=3, lw=1.0, color="tab:blue")
-        ax.set_xlabel("iteration")
-        ax.set_ylabel("cost 0.5 $\\sum e^2$ [N$^2$]")
-        ax.grid(True, which="both", lw=0.3)
-        if len(history) < 12:
-            ax.set_xticks(k)
-    else:
-        no_data(ax, "no iterations recorded" if len(history) == 0 else
-                "the cost is zero at every iteration")
-    facts = [fit["method"] and f"{fit['method']} search"]
-    if fit["iterations"] is not None:
-        facts.append(f"{fit['iterations']} iterations")
-    if fit["evaluations"] is not None:
-        facts.append(f"{fit['evaluations']} evaluations")
-    if math.isfinite(fit["cost"]):
-        facts.append(f"final cost {fit['cost']:.4g} N$^2$")
-    if math.isfinite(fit["sigma"]):
-        facts.append(f"noise $\\sigma$ {fit['sigma']:.3g} N")
-    termination = fit["termination"][:100]
-    fig.suptitle(f"{title}\n{', '.join(s for s in facts if s)}"
-                 + (f"\n{termination}" if termination else ""), fontsize=9)
-    fig.tight_layout()
     return fig
 
 
@@ -532,7 +498,7 @@ def draw_correlation(plt, fit, title):
         if fit["truth"][m] is not None:
             line += f" (truth {fit['truth'][m]:.6g})"
         lines.append(line)
-    fig.suptitle(f"{title}\ncorrelation of the estimates\n" + "; ".join(lines)[:300],
+    fig.suptitle(f"{wrap(title)}\ncorrelation of the estimates\n" + wrap("; ".join(lines)[:300], 100),
                  fontsize=8)
     fig.tight_layout()
     return fig
@@ -575,13 +541,16 @@ def main(argv):
         dataset = load_dataset(args.dataset)
         fit = load_fit(args.fit)
         model = load_model(model_path, dataset)
+        fit["stages"] = load_stages(model_path, len(fit["cost_history"]))
     except BadInput as e:
         sys.stderr.write(f"{PROG}: {e.path}: {e}\n")
         return 2
     try:
         title = os.path.basename(args.dataset)
         if dataset["description"]:
-            title = f"{title}: {dataset['description']}"[:110]
+            title = f"{title}: {dataset['description']}"
+            if len(title) > 170:  # three lines of the wrapped title at most
+                title = title[:167] + "..."
         figures, plt = draw_all(dataset, model, fit, title)
         write_all(figures, plt, args.out, prefix=".plot_fit_")
     except OSError as e:

@@ -5,7 +5,9 @@
 
 Reads a railid-line-profile/1 result and writes DIR/profile.png: one panel
 per free parameter, its estimate at each window's centre (carbody-centre
-position [m]) with the 95 % interval as a band, and underneath the fit
+position [m]) with the 95 % interval as a band, on a y range of at least
++-5 % of the median (so that variation inside the uncertainty does not look
+like a change of the track; the panel says which it is), and underneath the fit
 quality, the largest time-domain nrmse of the four wheels per window (log
 scale; windows rerun by the global fallback are ringed). Windows with bad
 data (or a failed fit) are shaded grey over their extent. With --support, a
@@ -69,6 +71,45 @@ def truth_steps(support, name, default, x_lo, x_hi):
     return xs, ys
 
 
+# The y range shows at least +-MIN_HALF_SPAN of the median estimate, so that
+# a variation far inside the uncertainty (or a noise-free record's round-off)
+# does not fill the panel as if it were a change of the track.
+MIN_HALF_SPAN = 0.05
+
+
+def frame_variation(ax, est, lo, hi):
+    """Sets the y range to the estimates and their 95 % band, at least
+    +-MIN_HALF_SPAN of the median, and writes in the panel whether the
+    variation along the line exceeds the typical interval."""
+    import numpy as np
+    est = np.asarray(est, dtype=float)
+    lo = np.asarray(lo, dtype=float)
+    hi = np.asarray(hi, dtype=float)
+    finite = est[np.isfinite(est)]
+    if finite.size == 0:
+        return
+    median = float(np.median(finite))
+    values = np.concatenate([finite, lo[np.isfinite(lo)], hi[np.isfinite(hi)]])
+    top, bottom = float(values.max()), float(values.min())
+    half = MIN_HALF_SPAN * abs(median)
+    if half > 0 and top - bottom < 2 * half:
+        centre = 0.5 * (top + bottom)
+        bottom, top = centre - half, centre + half
+    pad = 0.05 * (top - bottom)
+    ax.set_ylim(bottom - pad, top + pad)
+    spread = float(finite.max() - finite.min())
+    widths = (hi - lo)[np.isfinite(hi - lo)]
+    if median == 0:
+        return
+    text = f"range of the estimates {100 * spread / abs(median):.3g} % of the median"
+    if widths.size:
+        band = float(np.median(widths))
+        text += (f", median 95 % interval {100 * band / abs(median):.3g} %: "
+                 + ("variation inside the uncertainty" if spread <= band
+                    else "variation larger than the uncertainty"))
+    ax.text(0.01, 0.03, text, transform=ax.transAxes, fontsize=7, color="0.3")
+
+
 def main():
     parser = argparse.ArgumentParser(prog=PROG, description=__doc__.split("\n")[0])
     parser.add_argument("profile")
@@ -118,6 +159,7 @@ def main():
                 ax.axvspan(w["x_start"], w["x_end"], color="0.85", lw=0)
             ax.set_ylabel(f"{name} [{UNITS.get(name, 'SI')}]")
             ax.grid(alpha=0.3)
+            frame_variation(ax, est, lo, hi)
         axes[0].legend(loc="lower right", fontsize=8)
         q = axes[-1]
         xs = [centre(w) for w in ok]

@@ -4,7 +4,10 @@
 Reads a railid-stability/1 file (identify stability) or a railid-modes/1 file
 (identify modes) and draws the eigenfrequencies in the w plane: Re w [1/s]
 against the damped frequency Im w / 2 pi [Hz], coloured by speed, with the
-rightmost pinch point sigma_p and lines of constant damping ratio.
+rightmost pinch point sigma_p and lines of constant damping ratio. A
+stability file's critical speed (where the least-damped mode reaches Re w =
+0) marks that mode at v_cr with a star, and the title gives it (or says that
+no mode reaches Re w = 0 on the grid).
 
     tools/plot_roots.py stability.json roots.png
 """
@@ -54,6 +57,22 @@ def main(argv):
         all_re.append(pinch)
         ax.axvline(pinch, color="tab:red", lw=0.8, ls="--", label="rightmost pinch point $\\sigma_p$")
     ax.axvline(0.0, color="k", lw=0.8)
+    critical = data.get("critical_speed")
+    if critical is not None:
+        # The critical mode at v_cr itself (on Re w = 0), as the stability
+        # file gives it.
+        mode = data.get("critical_mode") or {}
+        w = mode.get("w")
+        if w is not None:
+            hz = w[1] / (2 * math.pi)
+            name = mode.get("name", "")
+            all_re.append(w[0])
+            ax.scatter([w[0]], [hz], s=160, marker="*", color="tab:red", zorder=5,
+                       label=f"critical speed v$_{{cr}}$ = {critical:.4g} m/s"
+                       + (f": {name}" if name else ""))
+            ax.annotate(f"v$_{{cr}}$ = {critical:.4g} m/s\n{name}, {hz:.4g} Hz",
+                        (w[0], hz), xytext=(-10, 10), textcoords="offset points",
+                        fontsize=8, color="tab:red", ha="right")
     for zeta in (0.05, 0.1, 0.2, 0.5):
         hz = [0.0, max(fmax, 1.0) * 1.05]
         ax.plot([-2 * math.pi * f * zeta / math.sqrt(1 - zeta * zeta) for f in hz], hz,
@@ -67,11 +86,15 @@ def main(argv):
     if len(points) > 8:
         sm = plt.cm.ScalarMappable(cmap=cmap, norm=plt.Normalize(vmin, vmax))
         fig.colorbar(sm, ax=ax, label="speed v [m/s]")
-    else:
-        ax.legend(fontsize=8)
+    ax.legend(fontsize=8, loc="lower left")
     ax.set_xlabel("Re w [1/s]  (e$^{wt}$; unstable for Re w > 0)")
     ax.set_ylabel("damped frequency Im w / 2$\\pi$ [Hz]")
-    ax.set_title("railid: eigenfrequencies of the vehicle-track system")
+    subtitle = ""
+    if data.get("format") == "railid-stability/1":
+        subtitle = (f"\ncritical speed {critical:.4g} m/s" if critical is not None else
+                    f"\nno mode reaches Re w = 0 for v in [{vmin:g}, {vmax:g}] m/s")
+    ax.set_title("railid: eigenfrequencies of the vehicle-track system" + subtitle,
+                 fontsize=10)
     ax.grid(True, lw=0.3)
     fig.tight_layout()
     fig.savefig(argv[2], dpi=130)

@@ -25,7 +25,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from plot_output import write_all  # noqa: E402
+from plot_output import wrap, write_all  # noqa: E402
 
 PROG = "plot_study"
 SWEEP_FORMAT = "railid-sweep/1"
@@ -99,6 +99,20 @@ def log_axis(d, axis):
     return False
 
 
+# The unit of each design quantity, as in src/railid/design/quantity_table.cc
+# (the sweep and tune files name the quantities but not their units).
+QUANTITY_UNITS = {"min_damping_ratio": "-", "critical_speed": "m/s",
+                  "wheel_force_rms": "N", "wheel_force_max_rms": "N",
+                  "carbody_acceleration_rms": "m/s$^2$",
+                  "static_suspension_deflection": "m"}
+
+
+def quantity_label(name):
+    """"wheel_force_rms [N]"; modal frequencies "<mode>_hz [Hz]"."""
+    unit = QUANTITY_UNITS.get(name, "Hz" if name.endswith("_hz") else None)
+    return f"{name} [{unit}]" if unit else name
+
+
 def sweep_figures(plt, d, title):
     import numpy as np
 
@@ -121,7 +135,7 @@ def sweep_figures(plt, d, title):
                 zm = np.ma.masked_invalid(z)
                 if zm.count() > 1 and np.ptp(zm.compressed()) > 0:
                     cs = ax.contourf(x, y, zm, levels=20, cmap="viridis")
-                    fig.colorbar(cs, ax=ax, label=q["name"])
+                    fig.colorbar(cs, ax=ax, label=quantity_label(q["name"]))
                     for b in bounds:
                         if zm.min() < b < zm.max():
                             ax.contour(x, y, zm, levels=[b], colors="red",
@@ -150,11 +164,11 @@ def sweep_figures(plt, d, title):
                         ax.axvspan((lo + x[k]) / 2, (hi + x[k]) / 2,
                                    color="grey", alpha=0.3, lw=0)
                 ax.set_xlabel(label(axes[0]))
-                ax.set_ylabel(q["name"])
+                ax.set_ylabel(quantity_label(q["name"]))
             if log_axis(d, axes[0]):
                 ax.set_xscale("log")
-            ax.set_title(f"{title}\n{q['role']}: {q['name']} "
-                         "(hatched/grey: infeasible)", fontsize=9)
+            ax.set_title(wrap(f"{title}\n{q['role']}: {q['name']} "
+                              "(hatched/grey: infeasible)", 70), fontsize=9)
             fig.tight_layout()
             return fig
 
@@ -186,7 +200,7 @@ def tune_figures(plt, d, title):
         ax.set_xlabel("evaluation")
         ax.set_ylabel("objective")
         ax.legend(fontsize=8)
-        ax.set_title(f"{title}\n{d['termination']}"[:160], fontsize=9)
+        ax.set_title(wrap(f"{title}\n{d['termination']}"[:240], 80), fontsize=9)
         fig.tight_layout()
         return fig
 

@@ -8,6 +8,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -53,6 +54,21 @@ inline ScriptRun RunPythonScript(const std::string& script,
       WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   run.err = ReadFile(err_path);
   return run;
+}
+
+/// Whether /usr/bin/python3 has matplotlib (the plot tests skip without).
+inline bool HaveMatplotlib() {
+  return std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") ==
+         0;
+}
+
+/// Expects a PNG file at `path` (its signature).
+inline void ExpectPng(const std::string& path) {
+  static const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
+  SCOPED_TRACE(path);
+  const std::string png = ReadFile(path);
+  ASSERT_GT(png.size(), kPngSignature.size());
+  EXPECT_EQ(png.substr(0, kPngSignature.size()), kPngSignature);
 }
 
 }  // namespace testing

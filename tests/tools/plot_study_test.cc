@@ -13,29 +13,18 @@
 #include <string>
 
 #include "testing/cli_runner.h"
+#include "testing/script_runner.h"
 #include "testing/test_util.h"
 
 namespace railid {
 namespace {
 
+using ::railid::testing::ExpectPng;
+using ::railid::testing::HaveMatplotlib;
 using ::railid::testing::ReadFile;
 using ::railid::testing::RunIdentify;
 using ::railid::testing::RunResult;
 using ::railid::testing::TempDir;
-
-const std::string kPngSignature = "\x89PNG\r\n\x1a\n";
-
-bool HaveMatplotlib() {
-  return std::system("/usr/bin/python3 -c 'import matplotlib' 2>/dev/null") ==
-         0;
-}
-
-void ExpectPng(const std::string& path) {
-  SCOPED_TRACE(path);
-  const std::string png = ReadFile(path);
-  ASSERT_GT(png.size(), kPngSignature.size());
-  EXPECT_EQ(png.substr(0, kPngSignature.size()), kPngSignature);
-}
 
 std::string Study() {
   return R"({"format": "railid-study/1", "params": ")" RAILID_SOURCE_DIR

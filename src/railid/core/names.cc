@@ -33,13 +33,27 @@ std::size_t EditDistance(const std::string& a, const std::string& b) {
   return d[n][m];
 }
 
+// A typo changes at most about a third of a name, and never more than 2.
+std::size_t TypoLimit(const std::string& name) {
+  return std::max<std::size_t>(1,
+                               std::min<std::size_t>(2, (name.size() + 1) / 3));
+}
+
+// "a", "a or b", "a, b or c".
+std::string Alternatives(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) out += i + 1 == names.size() ? " or " : ", ";
+    out += names[i];
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string ClosestName(const std::string& name,
                         const std::vector<std::string>& candidates) {
-  // A typo changes at most about a third of a name, and never more than 2.
-  const std::size_t limit =
-      std::max<std::size_t>(1, std::min<std::size_t>(2, (name.size() + 1) / 3));
+  const std::size_t limit = TypoLimit(name);
   std::string best;
   std::size_t best_distance = limit + 1;
   bool unique = false;
@@ -54,6 +68,34 @@ std::string ClosestName(const std::string& name,
     }
   }
   return unique ? best : "";
+}
+
+std::string SuggestName(const std::string& name,
+                        const std::vector<std::string>& candidates) {
+  // Two names run together (exact case): stronger evidence than a typo,
+  // "rhoA" is one deletion from rho.
+  for (const std::string& a : candidates) {
+    if (a.empty() || name.size() <= a.size() || name.rfind(a, 0) != 0) continue;
+    const std::string rest = name.substr(a.size());
+    for (const std::string& b : candidates) {
+      if (b == rest) return a + " and " + b;
+    }
+  }
+  const std::string closest = ClosestName(name, candidates);
+  if (!closest.empty()) return closest;
+  const std::size_t limit = TypoLimit(name);
+  std::size_t best = limit + 1;
+  std::vector<std::string> tied;
+  for (const std::string& candidate : candidates) {
+    const std::size_t d = EditDistance(name, candidate);
+    if (d < best) {
+      best = d;
+      tied.clear();
+    }
+    if (d == best) tied.push_back(candidate);
+  }
+  if (tied.empty() || tied.size() > 3) return "";
+  return Alternatives(tied);
 }
 
 }  // namespace railid

@@ -14,6 +14,14 @@ namespace railid {
 std::string ClosestName(const std::string& name,
                         const std::vector<std::string>& candidates);
 
+/// What `name` may have meant, for a "did you mean ...?" message: when
+/// `name` is two candidates written together ("EI" for E and I, "rhoA"),
+/// both ("E and I"); else the ClosestName; else the candidates tied at the
+/// smallest plausible edit distance, at most three ("sH or kH"); "" when
+/// nothing is close.
+std::string SuggestName(const std::string& name,
+                        const std::vector<std::string>& candidates);
+
 }  // namespace railid
 
 #endif  // RAILID_CORE_NAMES_H_

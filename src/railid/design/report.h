@@ -18,8 +18,13 @@ __attribute__((format(printf, 2, 3)))
 #endif
 void AppendFormat(std::string* out, const char* format, ...);
 
-/// "  <label>: objective ..., feasible" and one line per constraint with its
-/// value and violation.
+/// How far `value` is inside the constraint's bounds, in the quantity's
+/// unit (the smaller of value - min and max - value; < 0: violated).
+double ConstraintMargin(const DesignConstraint& c, double value);
+
+/// "  <label>: objective ..., feasible", one line per objective term (value
+/// with its unit, weight, contribution) and one per constraint (value,
+/// margin with its unit, the relative violation explained).
 std::string CandidateReport(const char* label,
                             const Study& study,
                             const CandidateEvaluation& e);

@@ -301,16 +301,35 @@ std::string TuneSummary::BriefReport(const Study& study) const {
                time_s,
                Termination().c_str());
   for (std::size_t i = 0; i < study.variables.size(); ++i) {
+    const DesignVariable& v = study.variables[i];
+    const BoundSide side = AtBound(v, optimum[i]);
+    std::string flag;
+    if (side != BoundSide::kInside) {
+      AppendFormat(&flag,
+                   "  AT ITS %s BOUND %.6g %s: the optimum may lie beyond it "
+                   "(widen the bounds)",
+                   side == BoundSide::kLower ? "LOWER" : "UPPER",
+                   v.bounds[side == BoundSide::kLower ? 0 : 1],
+                   v.unit.c_str());
+    }
     AppendFormat(&out,
-                 "  %-16s %.6g -> %.6g %s\n",
-                 study.variables[i].name.c_str(),
+                 "  %-16s %.6g -> %.6g %s%s\n",
+                 v.name.c_str(),
                  start[i],
                  optimum[i],
-                 study.variables[i].unit.c_str());
+                 v.unit.c_str(),
+                 flag.c_str());
   }
   out += CandidateReport("before", study, before);
   out += CandidateReport("after ", study, after);
   return out;
+}
+
+BoundSide AtBound(const DesignVariable& v, double x) {
+  const double u = ToUnit(v, x);
+  if (u <= kAtBoundFraction) return BoundSide::kLower;
+  if (u >= 1.0 - kAtBoundFraction) return BoundSide::kUpper;
+  return BoundSide::kInside;
 }
 
 double FromUnit(const DesignVariable& v, double u) {

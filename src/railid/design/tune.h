@@ -89,7 +89,8 @@ struct TuneSummary {
 
   /// What `identify tune` prints: "<study file>: N evaluations (M not
   /// usable) in T s; <termination>", each variable start -> optimum, and
-  /// the objective and constraints before and after.
+  /// the objective and constraints before and after; variables at a bound
+  /// are flagged (AtBound).
   std::string BriefReport(const Study& study) const;
 };
 
@@ -100,6 +101,14 @@ TuneSummary Tune(const Study& study, const TuneOptions& options = {});
 /// Maps u in [0, 1] to the variable (linear or logarithmic) and back.
 double FromUnit(const DesignVariable& v, double u);
 double ToUnit(const DesignVariable& v, double x);
+
+/// Where a value sits in its variable's bounds.
+enum class BoundSide { kInside, kLower, kUpper };
+/// Within this fraction of the search interval [0, 1] (linear or
+/// logarithmic, as searched) of a bound, a value is at it [-].
+inline constexpr double kAtBoundFraction = 1e-3;
+/// kLower / kUpper when x is within kAtBoundFraction of that bound.
+BoundSide AtBound(const DesignVariable& v, double x);
 
 }  // namespace railid
 

@@ -19,6 +19,7 @@
 #define RAILID_FE_FE_OPTIONS_H_
 
 #include <cstddef>
+#include <functional>
 #include <limits>
 
 #include "railid/fe/fe_support.h"
@@ -33,6 +34,15 @@ enum class FeContactLaw {
 
 /// "linear" or "hertz".
 const char* ToString(FeContactLaw law);
+
+/// Where a run is, for progress reports: times since the start of the run
+/// (the static start before the lead-in) [s].
+struct FeProgress {
+  double simulated = 0.0;  ///< time simulated so far [s]
+  double total = 0.0;      ///< lead-in + record + lead-out [s]
+  double lead_in = 0.0;    ///< the first sample is at this time [s]
+  long steps = 0;          ///< time steps so far
+};
 
 struct FeOptions {
   double sample_rate = 2048.0;  ///< record sample rate f_s [Hz]
@@ -74,7 +84,13 @@ struct FeOptions {
   double absorber_attenuation = 15.0;
   /// Wheel-rail contact law.
   FeContactLaw contact = FeContactLaw::kLinear;
+  /// Called at the start, every kFeProgressSteps time steps and at the end
+  /// of the run (may be empty).
+  std::function<void(const FeProgress&)> progress;
 };
+
+/// Time steps between two calls of FeOptions::progress.
+inline constexpr long kFeProgressSteps = 512;
 
 /// What the rules gave.
 struct FeDiscretisation {

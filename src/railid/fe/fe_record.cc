@@ -174,6 +174,14 @@ FeRecord SimulateFeWith(const Parameters<double>& p,
   }
   double min_force = std::numeric_limits<double>::infinity();
   for (long k = 0; k <= last; ++k) {
+    if (o.progress && (k % kFeProgressSteps == 0 || k == last)) {
+      FeProgress at;
+      at.simulated = static_cast<double>(k) * t.dt;
+      at.total = static_cast<double>(last) * t.dt;
+      at.lead_in = out.lead_in;
+      at.steps = k;
+      o.progress(at);
+    }
     if (k > 0) {
       if (o.irregularity_oversampling > 0) {
         const std::size_t kk = static_cast<std::size_t>(k);

@@ -367,20 +367,30 @@ std::string FitSummary::BriefReport() const {
                 quality.nrmse_time[3]);
   out += line;
   for (std::size_t m = 0; m < free.size(); ++m) {
-    const std::string why = uncertainty.identifiable[m]
-                                ? ""
-                                : "  NOT IDENTIFIABLE from this record: " +
-                                      uncertainty.identifiability_notes[m];
     std::snprintf(line,
                   sizeof line,
-                  "  %-6s %.6e %s  +- %.3e  95%% [%.6e, %.6e]",
+                  "  %-6s %.6e %s  ",
                   free[m].name.c_str(),
                   estimate[m],
-                  free[m].unit,
-                  uncertainty.std_error[m],
-                  uncertainty.ci95[m][0],
-                  uncertainty.ci95[m][1]);
-    out += line + why + "\n";
+                  free[m].unit);
+    out += line;
+    const std::array<double, 2>& ci = uncertainty.ci95[m];
+    const bool interval = std::isfinite(ci[0]) && std::isfinite(ci[1]);
+    if (uncertainty.identifiable[m]) {
+      std::snprintf(line, sizeof line, "+- %.3e  ", uncertainty.std_error[m]);
+      out += line;
+    } else {
+      // No standard error is quoted for these (it is NaN in the result);
+      // the interval, when the covariance gives one, shows how wide.
+      out += "NOT IDENTIFIABLE from this record (" +
+             uncertainty.identifiability_notes[m] + ")" +
+             (interval ? "; " : "");
+    }
+    if (interval) {
+      std::snprintf(line, sizeof line, "95%% [%.6e, %.6e]", ci[0], ci[1]);
+      out += line;
+    }
+    out += "\n";
   }
   if (assessment.verdict == FitVerdict::kExact) {
     out +=

@@ -101,11 +101,16 @@ struct RegistrationStage {
 
 /// The Ceres stages (band power, record, robust record).
 struct LocalStage {
-  FitTermination termination;        ///< of the last stage
-  int iterations = 0;                ///< all stages
-  double cost = 0.0;                 ///< 0.5 sum e^2 at the optimum [N^2]
-  std::vector<double> cost_history;  ///< per Ceres iteration [N^2]
-  FitLoss loss = FitLoss::kNone;     ///< of the last stage
+  FitTermination termination;  ///< of the last stage
+  int iterations = 0;          ///< all stages
+  double cost = 0.0;           ///< 0.5 sum e^2 at the optimum [N^2]
+  /// Per Ceres iteration, stage after stage: the band-power stage's cost
+  /// is dimensionless, the record stages' in N^2.
+  std::vector<double> cost_history;
+  /// Where each stage that ran starts in cost_history, and its name
+  /// ("band-power", "record", "robust record").
+  std::vector<std::pair<int, std::string>> stage_starts;
+  FitLoss loss = FitLoss::kNone;  ///< of the last stage
 };
 
 /// The covariance of the estimate and what it says.

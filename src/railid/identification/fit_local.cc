@@ -58,16 +58,20 @@ class RecordCost : public ceres::CostFunction {
 
 class Progress : public ceres::IterationCallback {
  public:
-  Progress(const FitOptions& options, std::vector<double>* history)
-      : options_(options), history_(history) {}
+  Progress(const FitOptions& options,
+           const char* stage,
+           std::vector<double>* history)
+      : options_(options), stage_(stage), history_(history) {}
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& s) override {
     history_->push_back(s.cost);
     if (options_.progress) {
-      char line[160];
+      char line[200];
       std::snprintf(line,
                     sizeof line,
-                    "local  iter %3d  cost %.6e  |step| %.3e  |gradient| %.3e",
+                    "local %s stage: iter %3d  cost %.6e  |step| %.3e  "
+                    "|gradient| %.3e",
+                    stage_,
                     s.iteration,
                     s.cost,
                     s.step_norm,
@@ -79,6 +83,7 @@ class Progress : public ceres::IterationCallback {
 
  private:
   const FitOptions& options_;
+  const char* stage_;  // "band-power", "record", "robust record"
   std::vector<double>* history_;
 };
 
@@ -197,7 +202,18 @@ std::unique_ptr<ceres::Problem> RunLocalStages(
     problem = StageProblem(residual, free, stages[k], *sigma, u, evaluations);
     if (problem == nullptr) continue;  // nothing for this stage to move
     ceres::Solver::Options solver = StageSolver(options, stages[k], k == 0);
-    Progress progress(options, &local->cost_history);
+    const bool band_power = stages[k].kind == ResidualKind::kBandPower;
+    const bool robust = stages[k].loss != FitLoss::kNone;
+    local->stage_starts.emplace_back(
+        static_cast<int>(local->cost_history.size()),
+        band_power ? "band-power"
+        : robust   ? "robust record"
+                   : "record");
+    Progress progress(options,
+                      band_power ? "band-power (dimensionless)"
+                      : robust   ? "robust record (N^2)"
+                                 : "record (N^2)",
+                      &local->cost_history);
     solver.callbacks.push_back(&progress);
     ceres::Solver::Summary summary;
     ceres::Solve(solver, problem.get(), &summary);

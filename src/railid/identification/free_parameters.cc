@@ -6,7 +6,6 @@
 
 #include "railid/core/error.h"
 #include "railid/core/format.h"
-#include "railid/core/names.h"
 
 namespace railid {
 namespace {
@@ -121,14 +120,8 @@ std::vector<FreeParameter> MakeFreeParameters(
     }
     f.index = ParameterIndex(name);
     if (f.index < 0) {
-      std::vector<std::string> all;
-      for (const ParameterInfo& info : ParameterTable())
-        all.push_back(info.name);
-      all.push_back(kProfileOffsetName);
-      const std::string hint = ClosestName(name, all);
       fail("\"" + name + "\" is not one of the 43 paper parameters nor " +
-           kProfileOffsetName +
-           (hint.empty() ? std::string() : " (did you mean " + hint + "?)"));
+           kProfileOffsetName + ParameterNameHint(name, {kProfileOffsetName}));
     }
     if (IsGeometry(name)) {
       fail("\"" + name +

@@ -170,6 +170,12 @@ nlohmann::ordered_json FitModelToJson(const FitSummary& summary,
   if (summary.skipped_samples > 0)
     model["first_sample"] = summary.skipped_samples;
   model["contact_force"] = summary.quality.model_record;
+  // The stages of cost_history (the band-power cost is dimensionless, the
+  // record costs are in N^2), for the plot of the cost history.
+  nlohmann::ordered_json stages = nlohmann::ordered_json::array();
+  for (const auto& [first, name] : summary.local.stage_starts)
+    stages.push_back({{"name", name}, {"first", first}});
+  model["cost_stages"] = stages;
   return model;
 }
 

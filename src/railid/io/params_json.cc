@@ -264,21 +264,17 @@ Parameters<double> ApplyParameterOverrides(
     const std::vector<std::string>& assignments,
     const std::string& option) {
   nlohmann::ordered_json j = ParametersToJson(p);
-  std::vector<std::string> names;
-  for (const ParameterInfo& info : ParameterTable()) names.push_back(info.name);
   for (const std::string& assignment : assignments) {
     const std::size_t eq = assignment.find('=');
     const std::string name = assignment.substr(0, eq);
     const int index = ParameterIndex(name);
     if (eq == std::string::npos || index < 0) {
-      const std::string hint = ClosestName(name, names);
-      throw InputError(
-          "",
-          option,
-          "\"" + assignment +
-              "\": expected NAME=VALUE with NAME one of the 43 "
-              "paper parameters" +
-              (hint.empty() ? "" : " (did you mean " + hint + "?)"));
+      throw InputError("",
+                       option,
+                       "\"" + assignment +
+                           "\": expected NAME=VALUE with NAME one of the 43 "
+                           "paper parameters" +
+                           ParameterNameHint(name));
     }
     const std::string text = assignment.substr(eq + 1);
     std::size_t used = 0;

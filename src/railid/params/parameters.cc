@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "railid/params/parameters.h"
 
+#include "railid/core/names.h"
+
 namespace railid {
 
 const std::array<ParameterInfo, kNumParameters>& ParameterTable() {
@@ -62,6 +64,14 @@ int ParameterIndex(const std::string& name) {
     if (name == table[i].name) return i;
   }
   return -1;
+}
+
+std::string ParameterNameHint(const std::string& name,
+                              const std::vector<std::string>& extra) {
+  std::vector<std::string> names = extra;
+  for (const ParameterInfo& info : ParameterTable()) names.push_back(info.name);
+  const std::string hint = SuggestName(name, names);
+  return hint.empty() ? "" : " (did you mean " + hint + "?)";
 }
 
 }  // namespace railid

@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "railid/core/constants.h"
 
@@ -102,6 +103,12 @@ const std::array<ParameterInfo, kNumParameters>& ParameterTable();
 
 /// Index (0..42) of a paper name, or -1 when there is none.
 int ParameterIndex(const std::string& name);
+
+/// For a name that is not a paper parameter: " (did you mean E and I?)"
+/// (SuggestName over the 43 names and `extra`: a typo, two names run
+/// together, or a few near misses), "" when nothing is close.
+std::string ParameterNameHint(const std::string& name,
+                              const std::vector<std::string>& extra = {});
 
 /// Calls f(index, value&) for the 43 entries of p in the paper's order.
 template <typename T, typename F>

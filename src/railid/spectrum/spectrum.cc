@@ -123,4 +123,36 @@ Spectrum ComputeSpectrum(const Parameters<double>& p,
   return out;
 }
 
+std::vector<ModeCluster> ClusterModes(const Spectrum& s, double relative) {
+  const int n = static_cast<int>(s.modes.size());
+  std::vector<bool> taken(n, false);
+  std::vector<ModeCluster> out;
+  auto close = [&](int a, int b) {
+    const std::complex<double> wa = s.modes[a].w, wb = s.modes[b].w;
+    return std::abs(wa - wb) <= relative * std::max(std::abs(wa), std::abs(wb));
+  };
+  for (int i = 0; i < n; ++i) {
+    if (taken[i]) continue;
+    ModeCluster c;
+    c.members.push_back(i);
+    taken[i] = true;
+    for (std::size_t k = 0; k < c.members.size(); ++k) {
+      for (int j = i + 1; j < n; ++j) {
+        if (!taken[j] && close(c.members[k], j)) {
+          c.members.push_back(j);
+          taken[j] = true;
+        }
+      }
+    }
+    std::sort(c.members.begin(), c.members.end());
+    for (int a : c.members) {
+      c.multiplicity += s.modes[a].multiplicity;
+      for (int b : c.members)
+        c.split = std::max(c.split, std::abs(s.modes[a].w - s.modes[b].w));
+    }
+    out.push_back(std::move(c));
+  }
+  return out;
+}
+
 }  // namespace railid

@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "railid/params/parameters.h"
 #include "railid/numerics/zero_finder.h"
+#include "railid/params/parameters.h"
 #include "railid/vehicle/direct_vehicle.h"
 
 namespace railid {
@@ -81,6 +81,27 @@ struct Spectrum {
 /// reported.
 Spectrum ComputeSpectrum(const Parameters<double>& p,
                          const SpectrumOptions& options = SpectrumOptions());
+
+/// Modes whose eigenvalues agree to a relative kNearMultipleRelative: one
+/// near-multiple root, for display. The zero finder reports a multiple
+/// root either as one zero of multiplicity m (when it cannot separate them)
+/// or as m simple zeros a hair apart (four nearly independent wheelsets);
+/// both print as one row with the multiplicity and the split.
+struct ModeCluster {
+  std::vector<int> members;  ///< indices into Spectrum::modes, ascending
+  int multiplicity = 0;      ///< sum of the members' multiplicities
+  /// Largest |w_a - w_b| between members [1/s]; 0 for a single zero (of
+  /// multiplicity > 1: split below the finder's resolution).
+  double split = 0.0;
+};
+
+/// |w_a - w_b| <= this times max(|w_a|, |w_b|): the same root [-].
+inline constexpr double kNearMultipleRelative = 1e-5;
+
+/// The modes of `s` grouped (single linkage) by kNearMultipleRelative, in
+/// the order of their first member.
+std::vector<ModeCluster> ClusterModes(const Spectrum& s,
+                                      double relative = kNearMultipleRelative);
 
 }  // namespace railid
 

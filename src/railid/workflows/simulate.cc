@@ -86,11 +86,15 @@ void SimulateOptions::Validate() const {
     fail("profile_dx", "expected a grid spacing > 0 m");
   for (const std::string& name : free) {
     if (ParameterIndex(name) < 0)
-      fail("free", "\"" + name + "\" is not one of the 43 paper parameters");
+      fail("free",
+           "\"" + name + "\" is not one of the 43 paper parameters" +
+               ParameterNameHint(name));
   }
   for (const std::string& name : truth) {
     if (ParameterIndex(name) < 0)
-      fail("truth", "\"" + name + "\" is not one of the 43 paper parameters");
+      fail("truth",
+           "\"" + name + "\" is not one of the 43 paper parameters" +
+               ParameterNameHint(name));
   }
   if (band_hz) {
     switch (CheckBand(*band_hz, sample_rate)) {
@@ -163,6 +167,7 @@ SimulationResult Simulate(const Parameters<double>& params,
   fe_options.samples = synthesis.samples;
   fe_options.contact = o.fe_contact;
   fe_options.irregularity_oversampling = o.oversampling;
+  fe_options.progress = o.fe_progress;
   if (fe) fe_options.lead_in = FeLeadIn(fe_options, out.lead_in.decay_rate);
   // Spans relative to x0 (affine in x0). `need` is what a sampled profile
   // must cover: the trailing wheel at the start of the lead-in to the

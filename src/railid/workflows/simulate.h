@@ -9,15 +9,16 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "railid/data/dataset.h"
 #include "railid/fe/fe_options.h"
 #include "railid/fe/fe_record.h"
 #include "railid/fe/fe_support.h"
-#include "railid/data/dataset.h"
 #include "railid/irregularity/irregularity.h"
 #include "railid/params/parameters.h"
 #include "railid/response/record.h"
@@ -59,7 +60,7 @@ struct SimulateOptions {
   /// ... or relative to the rms of the dynamic force over all channels [-]
   /// (used when > 0; then noise_sigma must be 0).
   double noise_relative = 0.0;
-  uint64_t noise_seed = 1;          ///< seed of the noise (AddGaussianNoise)
+  uint64_t noise_seed = 1;  ///< seed of the noise (AddGaussianNoise)
   /// A sampled profile that starts after the lead-in does (an explicit x0).
   BeforeProfile before = BeforeProfile::kZero;
   int oversampling = 2;             ///< SynthesisOptions::oversampling
@@ -77,6 +78,8 @@ struct SimulateOptions {
   std::optional<std::array<double, 2>> band_hz;  ///< fit block's band [Hz]
   /// Parameters written as truth (paper names; empty: s, k, sH, kH).
   std::vector<std::string> truth;
+  /// FE only: FeOptions::progress (may be empty).
+  std::function<void(const FeProgress&)> fe_progress;
 
   /// Throws InputError("", FIELD, ...) for the first bad field: sample_rate
   /// in (0, 1e7] Hz, duration > 0 s with 2..5e7 samples, noise_sigma >= 0 N,
@@ -91,9 +94,9 @@ struct SimulationResult {
   LeadIn lead_in;
   std::size_t fft_size = 0;
   int frf_evaluations = 0;
-  double dynamic_rms = 0.0;        ///< rms of the noise-free dynamic force [N]
-  double noise_sigma = 0.0;        ///< noise actually added [N]
-  std::array<double, 2> span;      ///< irregularity positions used [m]
+  double dynamic_rms = 0.0;    ///< rms of the noise-free dynamic force [N]
+  double noise_sigma = 0.0;    ///< noise actually added [N]
+  std::array<double, 2> span;  ///< irregularity positions used [m]
   /// Lead-in metres set to r = 0 before a sampled profile (BeforeProfile).
   double zero_filled_m = 0.0;
   /// Smallest contact force of the noise-free record (both engines); < 0:
