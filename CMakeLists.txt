@@ -7,7 +7,7 @@ option(RAILID_BUILD_BENCHMARKS "Build the Google Benchmark programs" OFF)
 option(RAILID_WERROR "Treat compiler warnings as errors" OFF)
 option(RAILID_WITH_MPI "Distributed runs with MPI (identify batch --mpi; needs OpenMPI)" OFF)
 option(RAILID_BUILD_EXAMPLES "Build examples/ against the in-tree library, and test them against an installed copy" ${PROJECT_IS_TOP_LEVEL})
-option(RAILID_UNITY_BUILD "Compile each folder of tests/, and io/, inference and workflows in batches, as unity units (docs/performance.md)" ON)
+option(RAILID_UNITY_BUILD "Compile each folder of tests/ as one unit, and io, inference, workflows and identify/ in units of eight (docs/performance.md)" ON)
 option(RAILID_USE_LLD "Link with lld (-fuse-ld=lld): about 3x faster links (docs/performance.md)" OFF)
 option(RAILID_BUILD_FUZZERS "Build the libFuzzer programs in fuzz/ (clang only)" OFF)
 

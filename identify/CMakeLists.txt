@@ -31,3 +31,8 @@ if(GIT_FOUND)
 endif()
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/version.cc PROPERTIES
   COMPILE_DEFINITIONS "RAILID_VERSION=\"${PROJECT_VERSION}\";RAILID_GIT_COMMIT=\"${RAILID_GIT_COMMIT}\";RAILID_NLOPT_VERSION=\"${NLopt_VERSION}\"")
+# Unity units of eight (RAILID_UNITY_BUILD): CLI11's and json's templates
+# are instantiated once per unit, not once per command. Each command's
+# helpers therefore have names of their own (RunFit, FitCommandOptions).
+set_target_properties(identify PROPERTIES
+  UNITY_BUILD ${RAILID_UNITY_BUILD} UNITY_BUILD_BATCH_SIZE 8)

@@ -19,7 +19,7 @@
 namespace railid::cli {
 namespace {
 
-struct Options {
+struct BatchCommandOptions {
   std::string list_path;
   std::string out_dir;
   FitArguments fit;
@@ -54,7 +54,7 @@ std::string Count(std::size_t n, const std::string& noun) {
 }
 
 // One line per finished dataset, on the process that writes (stderr).
-TaskDone Progress(const Options& a, const BatchPlan& plan) {
+TaskDone Progress(const BatchCommandOptions& a, const BatchPlan& plan) {
   if (a.quiet) return {};
   auto finished = std::make_shared<int>(0);
   return [&plan, finished](int k, const std::string& fit_document) {
@@ -70,7 +70,7 @@ TaskDone Progress(const Options& a, const BatchPlan& plan) {
   };
 }
 
-void Finish(const Options& a,
+void Finish(const BatchCommandOptions& a,
             const BatchPlan& plan,
             const std::vector<std::string>& fits,
             uint64_t seed,
@@ -89,7 +89,7 @@ void Finish(const Options& a,
   }
 }
 
-void AnnouncePlan(const Options& a, const BatchPlan& plan, const char* how) {
+void AnnouncePlan(const BatchCommandOptions& a, const BatchPlan& plan, const char* how) {
   if (a.quiet) return;
   std::fprintf(stderr,
                "identify batch: %s: %s validated; fitting %s\n",
@@ -101,7 +101,7 @@ void AnnouncePlan(const Options& a, const BatchPlan& plan, const char* how) {
 #if RAILID_WITH_MPI
 // Rank 0 validates options and inputs alone and hands the plan to the other
 // ranks; all fit; rank 0 alone reports and writes.
-void RunMpi(const Options& a, Clock::time_point start) {
+void RunMpi(const BatchCommandOptions& a, Clock::time_point start) {
   MpiSession session;
   const std::optional<std::string> shared = ShareFromRoot([&] {
     if (a.threads_given) {
@@ -130,7 +130,7 @@ void RunMpi(const Options& a, Clock::time_point start) {
 }
 #endif
 
-void Run(const Options& a) {
+void RunBatch(const BatchCommandOptions& a) {
   const Clock::time_point start = Clock::now();
   if (a.mpi) {
 #if RAILID_WITH_MPI
@@ -165,7 +165,7 @@ void Run(const Options& a) {
 }  // namespace
 
 void AddBatchCommand(CLI::App& app) {
-  auto a = std::make_shared<Options>();
+  auto a = std::make_shared<BatchCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "batch",
       "Fit every dataset of a list (one path per line) into a folder: "
@@ -186,7 +186,7 @@ void AddBatchCommand(CLI::App& app) {
   cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
   cmd->callback([a, threads]() {
     a->threads_given = threads->count() > 0;
-    Run(*a);
+    RunBatch(*a);
   });
 }
 

@@ -25,7 +25,7 @@
 namespace railid::cli {
 namespace {
 
-struct Options {
+struct FitCommandOptions {
   std::string dataset_path;
   FitArguments fit;
   std::string out_path;
@@ -67,7 +67,7 @@ void PrintReport(const std::string& report) {
   }
 }
 
-void Run(const Options& a) {
+void RunFit(const FitCommandOptions& a) {
   CheckOutputPath(a.out_path, {a.dataset_path});
   FitOptions o = ToFitOptions(a.fit);
   ProgressLine progress("identify fit", a.quiet, a.verbose);
@@ -139,7 +139,7 @@ void Run(const Options& a) {
 }  // namespace
 
 void AddFitCommand(CLI::App& app) {
-  auto a = std::make_shared<Options>();
+  auto a = std::make_shared<FitCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "fit",
       "Fit track and contact parameters to a force record (railid-dataset/1 "
@@ -157,7 +157,7 @@ void AddFitCommand(CLI::App& app) {
                 a->strict,
                 "Exit with code 4 when the verdict is \"not explained\" (the "
                 "result is still written)");
-  cmd->callback([a]() { Run(*a); });
+  cmd->callback([a]() { RunFit(*a); });
 }
 
 }  // namespace railid::cli

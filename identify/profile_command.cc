@@ -47,7 +47,7 @@ auto WithProfileFlags(F&& f) -> decltype(f()) {
   return CallWithFlags(ProfileFlags(), std::forward<F>(f));
 }
 
-struct Options {
+struct ProfileCommandOptions {
   std::string dataset_path;
   double window = 100.0;
   double step = 50.0;
@@ -71,7 +71,7 @@ struct Options {
 // Every rank loads the dataset (a shared filesystem) and fits the chains
 // rank 0 hands out; rank 0 alone validates first (one error message), then
 // merges the chains in order and writes: the bytes -j 1 writes.
-void RunMpi(const Options& a,
+void RunMpi(const ProfileCommandOptions& a,
             const LineProfileOptions& o,
             const DatasetLoadOptions& load) {
   if (!a.plot_dir.empty()) {
@@ -123,7 +123,7 @@ void RunMpi(const Options& a,
 }
 #endif
 
-void Run(const Options& a) {
+void RunProfile(const ProfileCommandOptions& a) {
   CheckOutputPath(a.out_path, {a.dataset_path});
   LineProfileOptions o;
   o.window = a.window;
@@ -233,7 +233,7 @@ void Run(const Options& a) {
 }  // namespace
 
 void AddProfileCommand(CLI::App& app) {
-  auto a = std::make_shared<Options>();
+  auto a = std::make_shared<ProfileCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "profile",
       "Track parameters along the line, one fit per window of a long record "
@@ -282,7 +282,7 @@ void AddProfileCommand(CLI::App& app) {
                 "Distribute the chains over the ranks of an MPI job "
                 "(mpirun -np P identify profile ... --mpi; MPI build only)");
   AddQuietVerboseFlags(cmd, &a->quiet, &a->verbose);
-  cmd->callback([a]() { Run(*a); });
+  cmd->callback([a]() { RunProfile(*a); });
 }
 
 }  // namespace railid::cli

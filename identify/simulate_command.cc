@@ -26,7 +26,7 @@
 namespace railid::cli {
 namespace {
 
-struct Options {
+struct SimulateCommandOptions {
   std::string params_path;
   std::string irregularity_path;
   std::string engine = "exact";
@@ -125,7 +125,7 @@ void ParseNoise(const std::string& text, SimulateOptions* o) {
 }
 
 // The engine and, for the finite-element one, its support and contact.
-void ParseEngine(const Options& a,
+void ParseEngine(const SimulateCommandOptions& a,
                  const Parameters<double>& p,
                  SimulateOptions* o) {
   if (a.engine != "exact" && a.engine != "fe") {
@@ -184,7 +184,7 @@ void ParseEngine(const Options& a,
   }
 }
 
-void Run(const Options& a) {
+void RunSimulate(const SimulateCommandOptions& a) {
   std::vector<std::string> inputs = {a.params_path, a.irregularity_path};
   if (!a.support_path.empty()) inputs.push_back(a.support_path);
   CheckOutputPath(a.out_path, inputs);
@@ -343,7 +343,7 @@ void Run(const Options& a) {
 }  // namespace
 
 void AddSimulateCommand(CLI::App& app) {
-  auto a = std::make_shared<Options>();
+  auto a = std::make_shared<SimulateCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "simulate",
       "Synthesise a wheel-rail force record for a rail irregularity "
@@ -427,7 +427,7 @@ void AddSimulateCommand(CLI::App& app) {
                 a->strict,
                 "Refuse (exit code 2) a record with a tensile contact force");
   AddQuietVerboseFlags(cmd, &a->quiet, &a->verbose);
-  cmd->callback([a]() { Run(*a); });
+  cmd->callback([a]() { RunSimulate(*a); });
 }
 
 }  // namespace railid::cli

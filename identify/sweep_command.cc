@@ -20,7 +20,7 @@
 namespace railid::cli {
 namespace {
 
-struct Options {
+struct SweepCommandOptions {
   std::string study_path;
   std::vector<std::string> grid;
   int threads = 1;
@@ -53,7 +53,7 @@ SweepAxis ParseAxis(const std::string& text) {
 // The library names a bad option by its SweepOptions field.
 const FieldFlags kFieldFlags = {{"axes", "--grid"}, {"threads", "-j"}};
 
-void Run(const Options& o) {
+void RunSweep(const SweepCommandOptions& o) {
   CheckOutputPath(o.out_path, {o.study_path});
   SweepOptions options;
   options.threads = o.threads;
@@ -93,7 +93,7 @@ void Run(const Options& o) {
 }  // namespace
 
 void AddSweepCommand(CLI::App& app) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<SweepCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "sweep",
       "Every quantity of a design study on a grid of its variables "
@@ -115,7 +115,7 @@ void AddSweepCommand(CLI::App& app) {
                   "Write sweep.json and contour maps (PNG) to DIR")
       ->type_name("DIR");
   AddQuietVerboseFlags(cmd, &o->quiet, &o->verbose);
-  cmd->callback([o]() { Run(*o); });
+  cmd->callback([o]() { RunSweep(*o); });
 }
 
 }  // namespace railid::cli

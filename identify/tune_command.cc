@@ -22,7 +22,7 @@
 namespace railid::cli {
 namespace {
 
-struct Options {
+struct TuneCommandOptions {
   std::string study_path;
   std::string out_path;
   std::string plot_dir;
@@ -30,7 +30,7 @@ struct Options {
   bool quiet = false;
 };
 
-void Run(const Options& o) {
+void RunTune(const TuneCommandOptions& o) {
   CheckOutputPath(o.out_path, {o.study_path});
   const Study study = LoadStudyFile(o.study_path);
   TuneOptions options;
@@ -86,7 +86,7 @@ void PlotStudyResult(const std::string& plot_dir,
 }
 
 void AddTuneCommand(CLI::App& app) {
-  auto o = std::make_shared<Options>();
+  auto o = std::make_shared<TuneCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "tune",
       "Optimise suspension parameters of a design study with NLopt "
@@ -101,7 +101,7 @@ void AddTuneCommand(CLI::App& app) {
                   "Write tune.json and PNG plots (convergence) to DIR")
       ->type_name("DIR");
   AddQuietVerboseFlags(cmd, &o->quiet, &o->verbose);
-  cmd->callback([o]() { Run(*o); });
+  cmd->callback([o]() { RunTune(*o); });
 }
 
 }  // namespace railid::cli

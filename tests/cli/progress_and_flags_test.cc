@@ -15,7 +15,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace progress_and_flags_test {
 
 using ::railid::testing::ReadFile;
 using ::railid::testing::RunIdentify;
@@ -259,5 +259,5 @@ TEST(IdentifyProgress, FitNamesItsStagesAndVerbosePrintsEveryIteration) {
   EXPECT_EQ(LinesStartingWith(quiet.err, "identify fit: local "), 0);
 }
 
-}  // namespace
+}  // namespace progress_and_flags_test
 }  // namespace railid

@@ -11,7 +11,7 @@
 #include "railid/params/parameters.h"
 
 namespace railid {
-namespace {
+namespace names_test {
 
 std::vector<std::string> PaperNames() {
   std::vector<std::string> names;
@@ -61,5 +61,5 @@ TEST(ParameterNameHint, IsASentenceOrNothing) {
   EXPECT_EQ(ParameterNameHint("stiffness"), "");
 }
 
-}  // namespace
+}  // namespace names_test
 }  // namespace railid

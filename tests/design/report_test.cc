@@ -14,7 +14,7 @@
 #include "railid/design/tune.h"
 
 namespace railid {
-namespace {
+namespace report_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -91,5 +91,5 @@ TEST(ConstraintMargin, IsMinusTheViolationTimesTheActiveBound) {
   EXPECT_NEAR(ConstraintMargin(only_min, 0.03), -0.02, 1e-12);
 }
 
-}  // namespace
+}  // namespace report_test
 }  // namespace railid

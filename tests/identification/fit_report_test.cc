@@ -12,7 +12,7 @@
 #include "railid/identification/fit.h"
 
 namespace railid {
-namespace {
+namespace fit_report_test {
 
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -63,5 +63,5 @@ TEST(FitBriefReport, NoCovarianceNoInterval) {
                         "from this record (no covariance)\n"));
 }
 
-}  // namespace
+}  // namespace fit_report_test
 }  // namespace railid

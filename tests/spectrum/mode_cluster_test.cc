@@ -9,7 +9,7 @@
 #include "railid/spectrum/spectrum.h"
 
 namespace railid {
-namespace {
+namespace mode_cluster_test {
 
 CoupledMode Mode(std::complex<double> w, int multiplicity = 1) {
   CoupledMode m{};
@@ -66,5 +66,5 @@ TEST(ClusterModes, TheFourWheelsetsOfTheManchesterCoach) {
   EXPECT_EQ(wheelset_clusters, 2);
 }
 
-}  // namespace
+}  // namespace mode_cluster_test
 }  // namespace railid

@@ -11,7 +11,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace docs_layout_test {
 
 namespace fs = std::filesystem;
 using ::railid::testing::ReadFile;
@@ -60,5 +60,5 @@ TEST(DocsLinks, EveryLinkedDocumentExists) {
   EXPECT_TRUE(fs::exists(kSourceDir + "/docs/references/root-finding.md"));
 }
 
-}  // namespace
+}  // namespace docs_layout_test
 }  // namespace railid

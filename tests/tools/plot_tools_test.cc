@@ -15,7 +15,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plot_tools_test {
 
 using ::railid::testing::ExpectPng;
 using ::railid::testing::HaveMatplotlib;
@@ -118,5 +118,5 @@ TEST(PlotFeVsExact, DrawsOverlayDifferenceAndSpectra) {
   ExpectPng(dir.Path("fe.png"));
 }
 
-}  // namespace
+}  // namespace plot_tools_test
 }  // namespace railid
