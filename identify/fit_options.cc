@@ -47,6 +47,14 @@ std::pair<std::string, std::array<double, 2>> ParseBound(
 
 }  // namespace
 
+void AddNoCheckFlag(CLI::App& cmd, bool& flag) {
+  cmd.add_flag("--no-check",
+               flag,
+               "Skip the plausibility checks (mean force against the static "
+               "wheel load, irregularity size; they name a likely kN / mm "
+               "unit mistake); recorded in the result");
+}
+
 void AddFitArguments(CLI::App& cmd, FitArguments& a) {
   cmd.add_option(
          "--free", a.free, "Parameters to fit (paper names), e.g. s,k,sH,kH")
@@ -82,6 +90,7 @@ void AddFitArguments(CLI::App& cmd, FitArguments& a) {
                  "Sleeper spacing a of the residual's line test at n v / a "
                  "[m]; 0: no line test")
       ->capture_default_str();
+  AddNoCheckFlag(cmd, a.no_check);
 }
 
 const FieldFlags& FitFieldFlags() {
@@ -108,6 +117,7 @@ std::optional<std::array<double, 2>> BandArgument(
 FitOptions ToFitOptions(const FitArguments& a) {
   FitOptions o;
   o.free = a.free;
+  o.check_plausibility = !a.no_check;
   if (a.method == "local") {
     o.method = FitMethod::kLocal;
   } else if (a.method == "global") {

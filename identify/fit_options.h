@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // The fit options shared by `identify fit` and `identify batch` (--free,
 // --method, --band, --loss, --algorithm, --evaluations, --seed, --bounds,
-// --start, --sleeper-spacing): one definition and one mapping to FitOptions,
-// so that a batch fits each dataset exactly as `identify fit` would.
+// --start, --sleeper-spacing, --no-check): one definition and one mapping to
+// FitOptions, so that a batch fits each dataset exactly as `identify fit`
+// would.
 #ifndef IDENTIFY_FIT_OPTIONS_H_
 #define IDENTIFY_FIT_OPTIONS_H_
 
@@ -34,7 +35,13 @@ struct FitArguments {
   double sleeper_spacing = 0.6;     ///< --sleeper-spacing of the line test [m]
   std::vector<std::string> bounds;  ///< --bounds NAME=LOWER:UPPER
   std::vector<std::string> start;   ///< --start NAME=VALUE (dataset params)
+  bool no_check = false;  ///< --no-check: skip the plausibility checks
 };
+
+/// Registers --no-check (skip the plausibility checks of
+/// coupled/plausibility.h; the result records it) on `cmd`, writing `flag`.
+/// `import`, `fit`, `batch` and `profile` share it.
+void AddNoCheckFlag(CLI::App& cmd, bool& flag);
 
 /// Registers the options above on `cmd`, writing into `a`.
 void AddFitArguments(CLI::App& cmd, FitArguments& a);

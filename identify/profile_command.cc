@@ -20,10 +20,10 @@
 #include "output.h"
 #include "railid/core/error.h"
 #include "railid/distributed/task_map.h"
+#include "railid/identification/line_profile.h"
 #include "railid/io/atomic_file.h"
 #include "railid/io/dataset_json.h"
 #include "railid/io/line_profile_json.h"
-#include "railid/identification/line_profile.h"
 
 namespace railid::cli {
 namespace {
@@ -59,6 +59,7 @@ struct Options {
   uint64_t seed = 1;
   double poor_nrmse = 0.3;
   bool no_fallback = false;
+  bool no_check = false;
   int threads = 1;
   std::string out_path;
   std::string plot_dir;
@@ -144,6 +145,7 @@ void Run(const Options& a) {
   o.fit.band_hz = BandArgument(a.band);
   o.fit.global_evaluations = a.evaluations;
   o.fit.seed = a.seed;
+  o.fit.check_plausibility = !a.no_check;
   WithProfileFlags([&] { o.fit.Validate(); });
   RequireInRange(a.poor_nrmse, 0.0, 1e3, "--poor-nrmse", "0 < nrmse [-]");
   o.poor_nrmse = a.poor_nrmse;
@@ -269,6 +271,7 @@ void AddProfileCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag(
       "--no-fallback", a->no_fallback, "Never rerun poor fits globally");
+  AddNoCheckFlag(*cmd, a->no_check);
   cmd->add_option("-j,--threads", a->threads, "Threads (chains in parallel)")
       ->capture_default_str();
   cmd->add_option("--out", a->out_path, "Write the result to FILE (atomically)")

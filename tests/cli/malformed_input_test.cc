@@ -367,12 +367,20 @@ std::vector<Case> Cases() {
        csv(""),
        Import("f.csv"),
        {"f.csv: found no data rows", "in N"}},
-      {"NaNInCsv",
-       csv("t,F1,F2,F3,F4\n0,1,2,3,4\n0.01,1,nan,3,4\n"),
+      // NaN and empty force cells are missing samples (written null); a
+      // missing time stamp and an infinite force are not.
+      {"InfInCsv",
+       csv("t,F1,F2,F3,F4\n0,1,2,3,4\n0.01,1,inf,3,4\n"),
        Import("f.csv"),
-       {"f.csv: line 3, column 3: the text \"nan\" is not a valid wheel 2 "
+       {"f.csv: line 3, column 3: the text \"inf\" is not a valid wheel 2 "
         "contact force",
         "finite number in N"}},
+      {"MissingTimeInCsv",
+       csv("t,F1,F2,F3,F4\n0,1,2,3,4\nNaN,1,2,3,4\n"),
+       Import("f.csv"),
+       {"f.csv: line 3, column 1: the text \"NaN\" (a missing sample) is not a "
+        "valid time t",
+        "the time column cannot have gaps"}},
       {"CsvNegativeRate",
        csv(kGoodCsv),
        {"import",

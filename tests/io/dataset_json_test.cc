@@ -14,6 +14,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -166,11 +167,26 @@ TEST(DatasetToJson, InvalidDatasetIsAnInternalError) {
   d.record.contact_force[1].pop_back();
   EXPECT_THROW(DatasetToJson(d), InternalError);
   d = MinimalDataset();
-  d.record.contact_force[0][3] = std::nan("");
+  d.record.contact_force[0][3] = std::numeric_limits<double>::infinity();
   EXPECT_THROW(DatasetToJson(d), InternalError);
   d = FullDataset();
   d.truth.emplace_back("bogus", 1.0);
   EXPECT_THROW(DatasetToJson(d), InternalError);
+}
+
+TEST(DatasetToJson, MissingSampleIsWrittenNullAndReadBackByProfileOnly) {
+  Dataset d = MinimalDataset();
+  d.record.contact_force[2][1] = std::nan("");
+  const std::string text = DatasetToJson(d).dump();
+  const std::string channel =
+      DatasetToJson(d)["record"]["contact_force"][2].dump();
+  EXPECT_THAT(channel, ::testing::HasSubstr(",null,"));
+  DatasetLoadOptions profile;
+  profile.allow_missing_samples = true;
+  const Dataset back = DatasetFromText(text, "d.json", profile);
+  EXPECT_TRUE(std::isnan(back.record.contact_force[2][1]));
+  EXPECT_EQ(back.record.contact_force[2][0], d.record.contact_force[2][0]);
+  EXPECT_THROW(DatasetFromText(text, "d.json"), InputError);
 }
 
 TEST(LoadDatasetFile, MinimalDatasetWithoutOptionalBlocksLoads) {

@@ -13,7 +13,7 @@
 #include "railid/core/check.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
-#include "railid/coupled/static_solution.h"
+#include "railid/coupled/plausibility.h"
 #include "railid/data/band.h"
 #include "railid/identification/fit_stages.h"
 
@@ -220,35 +220,12 @@ void AssessQuality(const RecordResidual& residual,
   }
 }
 
-// A record in kN (every wheel's mean ~1e-3 of its static load) is refused
-// before any fitting: fitted, it would end at the bounds with a confident
-// look (the verdict's static-load check catches the other mismatches).
-void RefuseKiloNewtons(const Dataset& dataset) {
-  const StaticSolution<double> statics = SolveStaticDirect(dataset.params);
-  std::array<double, 4> mean{};
-  for (int i = 0; i < 4; ++i) {
-    const std::vector<double>& f = dataset.record.contact_force[i];
-    for (double x : f) mean[i] += x;
-    mean[i] /= static_cast<double>(f.size());
-    const double ratio = mean[i] / statics.contact_force[i];
-    if (!(ratio > 0.5e-3 && ratio < 2e-3)) return;
-  }
-  throw InputError(
-      dataset.file,
-      "/record/contact_force",
-      "the mean force of wheel 1 is " + FormatNumber(mean[0]) +
-          " N, about 1/1000 of its static wheel load " +
-          FormatNumber(statics.contact_force[0]) +
-          " N (and so for every wheel): the record looks to be in kN; "
-          "railid-dataset/1 records are in N (multiply by 1000)");
-}
-
 }  // namespace
 
 std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
                                           const FitOptions& options) {
   std::vector<FreeParameter> free = ResolveFitSetup(dataset, options).free;
-  RefuseKiloNewtons(dataset);
+  if (options.check_plausibility) CheckPlausibility(dataset);
   return free;
 }
 
@@ -256,7 +233,10 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   FitSummary out;
   const FitSetup setup = ResolveFitSetup(dataset, options);
-  RefuseKiloNewtons(dataset);
+  // A record in kN or a profile in mm would be fitted to the bounds with a
+  // confident look: refused before any work (coupled/plausibility.h).
+  if (options.check_plausibility) CheckPlausibility(dataset);
+  out.plausibility_checked = options.check_plausibility;
   out.seed = options.seed;
   out.free = setup.free;
   const int n = static_cast<int>(out.free.size());

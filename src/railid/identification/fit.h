@@ -56,6 +56,10 @@ struct FitOptions {
   ResidualDiagnosticsOptions model_check;
   /// Limits of the verdict (explained or not).
   FitVerdictOptions verdict;
+  /// Refuse implausible records (a force unit or profile unit off by 1000,
+  /// coupled/plausibility.h) before any work; false: not checked, and the
+  /// result says so (FitSummary::plausibility_checked).
+  bool check_plausibility = true;
   /// Called with one line per iteration / global stage (may be empty).
   std::function<void(const std::string&)> progress;
 
@@ -153,6 +157,8 @@ struct FitSummary {
   int evaluations = 0;              ///< residual evaluations (all stages)
   std::array<double, 2> band_hz{};  ///< residual band [Hz]
   double lead_in = 0.0;             ///< [s]
+  /// FitOptions::check_plausibility (false: recorded in the result).
+  bool plausibility_checked = true;
   /// Record samples left out at the start (a profile that starts late: the
   /// transient's track part) and the modal amplitudes estimated with the
   /// fit (RecordResidual::transient_parameters); quality.model_record
@@ -173,9 +179,10 @@ struct FitSummary {
 };
 
 /// Checks the free names, bounds and band of a fit of `dataset`, and that
-/// its record is not in kN, without evaluating the model (the InputErrors
-/// Fit would raise for them) and
-/// returns the free set as Fit resolves it.
+/// its record is plausible (coupled/plausibility.h, unless
+/// options.check_plausibility is false), without evaluating the model (the
+/// InputErrors Fit would raise for them) and returns the free set as Fit
+/// resolves it.
 std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
                                           const FitOptions& options);
 

@@ -538,8 +538,8 @@ nlohmann::ordered_json DatasetToJson(const Dataset& dataset) {
   for (const std::vector<double>& channel : record.contact_force) {
     RAILID_CHECK(channel.size() == record.size() && channel.size() >= 2,
                  "channel lengths " << channel.size() << ", " << record.size());
-    for (const double x : channel) {
-      RAILID_CHECK(std::isfinite(x), "contact force " << x);
+    for (const double x : channel) {  // NaN: a missing sample, null
+      RAILID_CHECK(std::isfinite(x) || std::isnan(x), "contact force " << x);
     }
     forces.push_back(channel);
   }

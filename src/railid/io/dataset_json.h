@@ -56,7 +56,8 @@ Dataset DatasetFromJson(const nlohmann::json& j,
                         const DatasetLoadOptions& options = {});
 
 /// The file form, keys in the order above; numbers in shortest round-trip
-/// form (so rerunning a generator reproduces a file byte for byte).
+/// form (so rerunning a generator reproduces a file byte for byte); a NaN
+/// force sample (missing, as `identify import` keeps gaps) is written null.
 nlohmann::ordered_json DatasetToJson(const Dataset& dataset);
 
 // Note: JSON objects do not keep their key order through the parser, so

@@ -120,6 +120,8 @@ nlohmann::ordered_json FitSummaryToJson(const FitSummary& s,
   out["loss"] = ToString(s.local.loss);
   out["method"] = ToString(s.method);
   out["seed"] = s.seed;
+  // Written only when skipped, so results of checked fits are unchanged.
+  if (!s.plausibility_checked) out["plausibility_checks"] = "skipped";
   out["termination"] = s.local.termination.ToString();
   out["iterations"] = s.local.iterations;
   out["evaluations"] = s.evaluations;

@@ -15,7 +15,6 @@ using json = nlohmann::ordered_json;
 // NaN and infinities are not JSON: they become null.
 json Number(double x) { return std::isfinite(x) ? json(x) : json(); }
 
-
 }  // namespace
 
 json WindowResultToJson(const WindowResult& r) {
@@ -78,6 +77,7 @@ json LineProfileToJson(const LineProfileSummary& s,
   options["free"] = s.plan.free;
   options["method"] = ToString(o.fit.method.value_or(FitMethod::kLocal));
   options["seed"] = o.fit.seed;
+  if (!o.fit.check_plausibility) options["plausibility_checks"] = "skipped";
   if (o.fit.band_hz) {
     options["band_hz"] = *o.fit.band_hz;
   } else if (dataset.fit && dataset.fit->band_hz) {
@@ -133,9 +133,9 @@ json LineProfileFromChainTexts(const ProfilePlan& plan,
       bad_data += status == ToString(WindowStatus::kBadData);
       failed += status == ToString(WindowStatus::kFailed);
       fallbacks += w.contains("fallback");
-      not_explained += w.contains("verdict") &&
-                       w.at("verdict").get<std::string>() ==
-                           ToString(FitVerdict::kNotExplained);
+      not_explained +=
+          w.contains("verdict") && w.at("verdict").get<std::string>() ==
+                                       ToString(FitVerdict::kNotExplained);
       windows.push_back(std::move(w));
     }
   }
