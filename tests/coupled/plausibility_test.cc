@@ -8,12 +8,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "railid/core/error.h"
+#include "railid/io/dataset_json.h"
 #include "railid/io/params_json.h"
 #include "testing/test_util.h"
 
@@ -111,6 +113,43 @@ TEST(Plausibility, IrregularityUnitMistakesAreNamed) {
   EXPECT_EQ(e.where(), "/irregularity/values");
   EXPECT_THAT(e.detail(), HasSubstr("looks like mm"));
   EXPECT_THAT(e.detail(), HasSubstr("standard deviation is 2 m"));
+}
+
+// The seven bundled synthetic records (German spectra, broadband; both
+// vehicles, ballasted, soft and discretely supported track, 0-5 % noise) at
+// their own speed pass; with the parameter set's speed changed, the wheelbase
+// notches name the record's speed to 1 %. A short record is not judged.
+TEST(Plausibility, SpeedFromTheWheelbaseNotches) {
+  int datasets = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           RAILID_SOURCE_DIR "/datasets/synthetic")) {
+    SCOPED_TRACE(entry.path().string());
+    ++datasets;
+    Dataset d = LoadDatasetFile(entry.path().string());
+    const double v = d.params.v;
+    EXPECT_EQ(ProblemOf(d), std::nullopt);
+    d.params.v = 1.05 * v;  // within the tolerance
+    EXPECT_EQ(ProblemOf(d), std::nullopt);
+    for (double wrong : {3.6 * v, v / 3.6, 0.7 * v, 1.4 * v}) {
+      d.params.v = wrong;
+      const auto f = FindImplausibility(d);
+      ASSERT_TRUE(f) << wrong;
+      EXPECT_EQ(f->problem, PlausibilityProblem::kSpeedMismatch);
+      EXPECT_EQ(f->where, "/params/v");
+      // The implied speed, as printed, within 1 % of the record's.
+      const std::size_t at = f->message.find("sit where v = ");
+      ASSERT_NE(at, std::string::npos) << f->message;
+      EXPECT_NEAR(std::stod(f->message.substr(at + 14)), v, 0.01 * v);
+    }
+    d.params.v = 3.6 * v;
+    EXPECT_THAT(FindImplausibility(d)->message, HasSubstr("km/h given as m/s"));
+    PlausibilityLimits off;
+    off.check_speed = false;
+    EXPECT_EQ(FindImplausibility(d, off), std::nullopt);
+    for (auto& channel : d.record.contact_force) channel.resize(2048);
+    EXPECT_EQ(ProblemOf(d), std::nullopt);
+  }
+  EXPECT_EQ(datasets, 7);
 }
 
 TEST(Plausibility, LimitsAreValidated) {

@@ -2,12 +2,18 @@
 // Plausibility of a dataset before any work (coupled/plausibility.h).
 #include "railid/coupled/plausibility.h"
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <complex>
 #include <vector>
 
+#include "railid/core/constants.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
 #include "railid/coupled/static_solution.h"
+#include "railid/numerics/any_size_fft.h"
+#include "railid/params/parameters.h"
 
 namespace railid {
 namespace {
@@ -129,6 +135,135 @@ std::optional<PlausibilityFinding> IrregularityFinding(
   return f;
 }
 
+// ln(P_D / P_S) per frequency bin for one bogie's wheels a, b: D = F_a - F_b,
+// S = F_a + F_b (means removed, Hann window), powers smoothed over 9 bins.
+// Moving on one rail, wheel b sees wheel a's input dt = (L_a - L_b) / v
+// later, so D vanishes at f = k v / (L_a - L_b) and S at (k - 1/2) v /
+// (L_a - L_b) (the wheelbase filter, |1 -+ e^{-i w dt}|).
+std::vector<double> NotchContrast(const ForceRecord& record, int a, int b) {
+  const std::size_t n = record.size();
+  std::vector<double> d(n), s(n);
+  double mean_d = 0.0, mean_s = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    d[k] = record.contact_force[a][k] - record.contact_force[b][k];
+    s[k] = record.contact_force[a][k] + record.contact_force[b][k];
+    mean_d += d[k] / static_cast<double>(n);
+    mean_s += s[k] / static_cast<double>(n);
+  }
+  for (std::size_t k = 0; k < n; ++k) {
+    const double w = 0.5 - 0.5 * std::cos(kTwoPi * static_cast<double>(k) /
+                                          static_cast<double>(n));
+    d[k] = (d[k] - mean_d) * w;
+    s[k] = (s[k] - mean_s) * w;
+  }
+  const AnySizeFft fft(n);
+  FftScratch scratch;
+  std::vector<std::complex<double>> D(n / 2 + 1), S(n / 2 + 1);
+  fft.Forward(d.data(), s.data(), D.data(), S.data(), &scratch);
+  constexpr int kHalf = 4;
+  const int bins = static_cast<int>(D.size());
+  std::vector<double> contrast(D.size(), 0.0);
+  for (int k = 0; k < bins; ++k) {
+    double pd = 0.0, ps = 0.0;
+    for (int j = std::max(0, k - kHalf); j <= std::min(bins - 1, k + kHalf);
+         ++j) {
+      pd += std::norm(D[j]);
+      ps += std::norm(S[j]);
+    }
+    contrast[k] = std::log((pd + 1e-300) / (ps + 1e-300));
+  }
+  return contrast;
+}
+
+// The mean over the notches below f_max of ln(P_D / P_S) at D's notches
+// minus at S's, for speed v: very negative where v puts the notches.
+double NotchScore(const std::vector<std::vector<double>>& contrast,
+                  const std::array<double, 2>& spacing,
+                  double v,
+                  double bin_hz,
+                  double f_max) {
+  const auto at = [&](const std::vector<double>& c, double f) {
+    const double x = f / bin_hz;
+    const std::size_t k = static_cast<std::size_t>(x);
+    if (k + 1 >= c.size()) return c.back();
+    return c[k] + (x - static_cast<double>(k)) * (c[k + 1] - c[k]);
+  };
+  double score = 0.0;
+  int count = 0;
+  for (int b = 0; b < 2; ++b) {
+    const double f0 = v / spacing[b];
+    for (int k = 1; k * f0 <= f_max; ++k) {
+      score += at(contrast[b], k * f0) - at(contrast[b], (k - 0.5) * f0);
+      ++count;
+    }
+  }
+  return count >= 6 ? score / count : 0.0;
+}
+
+std::optional<PlausibilityFinding> SpeedFinding(
+    const Dataset& dataset, const PlausibilityLimits& limits) {
+  const ForceRecord& record = dataset.record;
+  const double v = dataset.params.v;
+  const double fs = record.sample_rate;
+  if (!limits.check_speed || !(v > 0.0) ||
+      record.size() < limits.speed_min_samples)
+    return std::nullopt;
+  for (const auto& channel : record.contact_force)
+    for (double x : channel)
+      if (std::isnan(x)) return std::nullopt;  // gaps: no spectrum
+  const std::array<double, 4> L = Derive(dataset.params).L;
+  const std::array<double, 2> spacing = {L[0] - L[1], L[2] - L[3]};
+  if (!(spacing[0] > 0.0 && spacing[1] > 0.0)) return std::nullopt;
+  const std::vector<std::vector<double>> contrast = {
+      NotchContrast(record, 0, 1), NotchContrast(record, 2, 3)};
+  const double bin_hz = fs / static_cast<double>(record.size());
+  const double f_max = std::min(limits.speed_max_hz, 0.4 * fs);
+  // Candidates from v / 4 to 4 v, 0.25 % apart.
+  double best_v = v, best = NotchScore(contrast, spacing, v, bin_hz, f_max);
+  const double declared = best;
+  for (double c = v / 4.0; c <= 4.0 * v; c *= 1.0025) {
+    const double score = NotchScore(contrast, spacing, c, bin_hz, f_max);
+    if (score < best) {
+      best = score;
+      best_v = c;
+    }
+  }
+  // Odd multiples of the speed put D's and S's notches on a subset of the
+  // true ones (as deep): take the lowest speed whose notches are nearly as
+  // deep as the best.
+  for (bool lowered = true; lowered;) {
+    lowered = false;
+    for (const double odd : {3.0, 5.0}) {
+      const double score =
+          NotchScore(contrast, spacing, best_v / odd, bin_hz, f_max);
+      if (score < 0.7 * best) {
+        best_v /= odd;
+        best = score;
+        lowered = true;
+        break;
+      }
+    }
+  }
+  if (!(std::abs(best_v / v - 1.0) > limits.speed_tolerance &&
+        best < -limits.speed_min_contrast &&
+        declared > best + limits.speed_min_contrast / 2.0))
+    return std::nullopt;
+  PlausibilityFinding f;
+  f.problem = PlausibilityProblem::kSpeedMismatch;
+  f.where = "/params/v";
+  const double ratio = v / best_v;
+  f.message =
+      "the speed looks wrong: the record's wheelbase notches (F1 - F2 "
+      "vanishing at multiples of v / (L1 - L2) = v / " +
+      FormatNumber(spacing[0], 4) +
+      " m, and so for wheels 3, 4) sit where v = " + FormatNumber(best_v, 4) +
+      " m/s puts them, the parameter set says v = " + FormatNumber(v, 4) +
+      " m/s (ratio " + FormatNumber(ratio, 3) + ")" +
+      (std::abs(ratio / 3.6 - 1.0) < 0.05 ? "; km/h given as m/s?" : "") +
+      (std::abs(ratio * 3.6 - 1.0) < 0.05 ? "; converted from km/h twice?"
+                                          : "");
+  return f;
+}
 }  // namespace
 
 void PlausibilityLimits::Validate() const {
@@ -148,7 +283,8 @@ std::optional<PlausibilityFinding> FindImplausibility(
     const Dataset& dataset, const PlausibilityLimits& limits) {
   limits.Validate();
   if (auto f = ForceFinding(dataset, limits)) return f;
-  return IrregularityFinding(dataset, limits);
+  if (auto f = IrregularityFinding(dataset, limits)) return f;
+  return SpeedFinding(dataset, limits);
 }
 
 void CheckPlausibility(const Dataset& dataset,

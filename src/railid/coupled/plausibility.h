@@ -6,13 +6,15 @@
 // likely is (kN for N, mm for m). Checked here because the static solution
 // (eq. 18) is the lowest layer that knows the static wheel loads.
 //
-// Not checked: the speed against the record's spectrum (the wheelbase
-// filter's notches at multiples of v / (L_i - L_j)); on the bundled records
-// those notches are not deep enough to locate reliably, so no check is made
-// rather than a flaky one (docs/import.md).
+// The speed is checked against the record's spectrum: within a bogie,
+// F1 - F2 vanishes at multiples of v / (L1 - L2) and F1 + F2 at the odd
+// half-multiples (the wheelbase filter); the speed that puts those notches
+// best is compared with the parameter set's, only when the notches are deep
+// (a broadband irregularity) and the record long (docs/import.md).
 #ifndef RAILID_COUPLED_PLAUSIBILITY_H_
 #define RAILID_COUPLED_PLAUSIBILITY_H_
 
+#include <cstddef>
 #include <optional>
 #include <string>
 
@@ -30,6 +32,7 @@ enum class PlausibilityProblem {
   kIrregularityInMicrometres,     ///< rms ~1e6 times measured track's
   kIrregularityThousandTooSmall,  ///< rms ~1/1000 of the smallest plausible
   kIrregularityOutOfRange,        ///< rms otherwise outside the range
+  kSpeedMismatch,                 ///< the wheelbase notches imply another speed
 };
 
 /// The accepted ranges.
@@ -46,6 +49,19 @@ struct PlausibilityLimits {
   /// Largest plausible one [m]: poor track has a few mm of longitudinal
   /// level over 3-25 m (EN 13848-6 quality classes), 50 mm is beyond any.
   double irregularity_rms_max = 0.05;
+  /// Compare the speed with the record's wheelbase notches (false: not;
+  /// a fit with v free finds the speed itself).
+  bool check_speed = true;
+  /// Records shorter than this are not checked for speed [samples].
+  std::size_t speed_min_samples = 4096;
+  /// Notches are used up to this frequency (and 0.4 f_s) [Hz].
+  double speed_max_hz = 300.0;
+  /// Relative speed difference accepted [-].
+  double speed_tolerance = 0.1;
+  /// The notches must be this deep at the implied speed, in mean
+  /// ln(P_D / P_S) contrast [-] (and half of it deeper than at the declared
+  /// speed): a record without broadband content is not judged.
+  double speed_min_contrast = 5.0;
 
   /// InputError at the field unless 0 < min < max, finite.
   void Validate() const;

@@ -220,12 +220,23 @@ void AssessQuality(const RecordResidual& residual,
   }
 }
 
+// The checks of a fit of `free`: no speed check when v is fitted (the
+// registration search finds it).
+PlausibilityLimits PlausibilityLimitsFor(
+    const std::vector<FreeParameter>& free) {
+  PlausibilityLimits limits;
+  for (const FreeParameter& f : free)
+    if (f.name == "v") limits.check_speed = false;
+  return limits;
+}
+
 }  // namespace
 
 std::vector<FreeParameter> CheckFitInputs(const Dataset& dataset,
                                           const FitOptions& options) {
   std::vector<FreeParameter> free = ResolveFitSetup(dataset, options).free;
-  if (options.check_plausibility) CheckPlausibility(dataset);
+  if (options.check_plausibility)
+    CheckPlausibility(dataset, PlausibilityLimitsFor(free));
   return free;
 }
 
@@ -235,7 +246,8 @@ FitSummary Fit(const Dataset& dataset, const FitOptions& options) {
   const FitSetup setup = ResolveFitSetup(dataset, options);
   // A record in kN or a profile in mm would be fitted to the bounds with a
   // confident look: refused before any work (coupled/plausibility.h).
-  if (options.check_plausibility) CheckPlausibility(dataset);
+  if (options.check_plausibility)
+    CheckPlausibility(dataset, PlausibilityLimitsFor(setup.free));
   out.plausibility_checked = options.check_plausibility;
   out.seed = options.seed;
   out.free = setup.free;
