@@ -2,7 +2,8 @@
 // The plausibility checks of `fit`, `profile` and `batch` through the real
 // binary: a record in kN and a profile in mm (a short synthetic dataset with
 // its forces divided, its profile multiplied by 1000) exit 2 before any work
-// naming the unit; --no-check fits anyway and the result records it.
+// naming the unit; a speed the record's wheelbase notches contradict exits
+// 2; --no-check fits anyway and the result records it.
 // GCC 12 raises false -Warray-bounds inside nlohmann::json's constructors
 // when JSON_DIAGNOSTICS is on.
 #pragma GCC diagnostic ignored "-Warray-bounds"
@@ -89,6 +90,30 @@ TEST(PlausibilityChecks, FitProfileAndBatchRefuseUnitMistakes) {
     EXPECT_THAT(batch.err, HasSubstr(c.unit));
     EXPECT_FALSE(std::filesystem::exists(dir.Path("batch/batch.json")));
   }
+}
+
+// A bundled record (50 m/s) with the speed of its parameter set 30 % low
+// (its profile still covers the wheels): refused before the fit, the
+// wheelbase notches naming the record's speed.
+TEST(PlausibilityChecks, FitRefusesASpeedTheRecordContradicts) {
+  const testing::TempDir dir("railid_plausibility");
+  Dataset d = LoadDatasetFile(
+      RAILID_SOURCE_DIR
+      "/datasets/synthetic/manchester_ballasted_german_low_50ms_noise0.json");
+  d.params.v = 35.0;
+  d.truth.clear();
+  d.fit.reset();
+  const std::string path =
+      dir.File("slow.json", DatasetToJson(d).dump() + "\n");
+  const RunResult fit =
+      RunIdentify({"fit", path, "--free", "s", "-q", "--out", dir.Path("f")});
+  EXPECT_EQ(fit.exit_code, 2);
+  EXPECT_THAT(fit.err, HasSubstr(path + ": /params/v: the speed looks wrong"));
+  EXPECT_THAT(fit.err, HasSubstr("the parameter set says v = 35 m/s"));
+  EXPECT_THAT(
+      fit.err,
+      ::testing::ContainsRegex("sit where v = (49\\.[5-9]|50\\.[0-4])"));
+  EXPECT_FALSE(std::filesystem::exists(dir.Path("f")));
 }
 
 TEST(PlausibilityChecks, NoCheckFitsAnywayAndTheResultSaysSo) {
