@@ -399,6 +399,9 @@ std::vector<WindowResult> FitChain(
       FitOptions o = options.fit;
       o.free = plan.free;
       o.progress = {};
+      // Checked once on the whole record (CheckFitInputs in the plan), so
+      // that a window's own spectrum cannot fail a run already under way.
+      o.check_plausibility = false;
       o.method = warm ? FitMethod::kLocal
                       : options.fit.method.value_or(FitMethod::kLocal);
       try {
