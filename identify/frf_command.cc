@@ -41,6 +41,7 @@ void RunFrf(const FrfOptions& o) {
   for (double x : f)
     RequireInRange(x, 0.0, 1e6, "--freq", "frequencies in (0, 1e6) Hz");
   const Parameters<double> p = LoadParametersFile(o.params_path);
+  RequireWinklerFoundation(p.track, "FRF", o.params_path);
   if (!(p.v > 0.0)) {
     throw InputError(
         o.params_path,

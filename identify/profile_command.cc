@@ -83,11 +83,15 @@ void RunMpi(const Options& a,
   MpiSession session;
   const std::optional<std::string> validated = ShareFromRoot([&] {
     const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+  RequireWinklerFoundation(
+      dataset.params.track, "profile", a.dataset_path, "/params");
     WithProfileFlags([&] { return PlanLineProfile(dataset, o); });
     return std::string();
   });
   if (!validated) return;  // rank 0 reports the error
   const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+  RequireWinklerFoundation(
+      dataset.params.track, "profile", a.dataset_path, "/params");
   const ProfilePlan plan =
       WithProfileFlags([&] { return PlanLineProfile(dataset, o); });
   const int windows = static_cast<int>(plan.windows.size());
@@ -168,6 +172,8 @@ void Run(const Options& a) {
 #endif
   }
   const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+  RequireWinklerFoundation(
+      dataset.params.track, "profile", a.dataset_path, "/params");
   if (!a.quiet) {
     std::fprintf(
         stderr,

@@ -200,6 +200,7 @@ void Run(const Options& a) {
     }
   }
   Parameters<double> p = LoadParametersFile(a.params_path);
+  RequireWinklerFoundation(p.track, "simulate (exact and fe)", a.params_path);
   p = ApplyParameterOverrides(p, a.set, "--set");
   if (!a.speed.empty()) {
     RequireInRange(a.speed[0], 0.0, 1e4, "--v", "a speed in (0, 1e4) m/s");

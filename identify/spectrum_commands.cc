@@ -109,6 +109,7 @@ void RunModes(const RegionOptions& o) {
   CheckOutputPath(o.out_path, {o.params_path});
   const SpectrumOptions options = ToSpectrumOptions(o);
   const Parameters<double> p = LoadParametersFile(o.params_path);
+  RequireWinklerFoundation(p.track, "spectrum (modes)", o.params_path);
   const Spectrum s = ComputeSpectrum(p, options);
   WriteResult(ModesToJson(s, p).dump(2) + "\n", o.out_path);
   if (!o.quiet)
@@ -132,6 +133,7 @@ void RunStability(const StabilityCommandOptions& o) {
   options.v_max = o.v_max;
   options.steps = o.steps;
   const Parameters<double> p = LoadParametersFile(o.region.params_path);
+  RequireWinklerFoundation(p.track, "stability", o.region.params_path);
   const bool show = !o.region.quiet && isatty(2);
   const StabilityResult r =
       ComputeStability(p, options, [&](int done, int total) {
@@ -170,6 +172,7 @@ void RunFree(const FreeCommandOptions& o) {
         "", "--duration/--rate", "more than 1e6 samples requested");
   }
   const Parameters<double> p = LoadParametersFile(o.region.params_path);
+  RequireWinklerFoundation(p.track, "free-response", o.region.params_path);
   const InitialConditions initial = LoadInitialConditionsFile(o.initial_path);
   const Spectrum s = ComputeSpectrum(p, options);
   const FreeResponse r = ComputeFreeResponse(p, s, initial, o.duration, o.rate);

@@ -81,6 +81,7 @@ void AddStaticCommand(CLI::App& app) {
 void RunStatic(const StaticOptions& options) {
   CheckOutputPath(options.out_path, {options.params_path});
   const Parameters<double> p = LoadParametersFile(options.params_path);
+  RequireWinklerFoundation(p.track, "static solution", options.params_path);
   CheckStaticSolvable(p, options.params_path);
   const StaticSolution<double> sol = SolveStaticPaper(p);
   const std::string text = StaticSolutionToJson(sol, p).dump(2) + "\n";

@@ -38,14 +38,7 @@ Cx Value(const JetComplex& z) { return {z.re.a, z.im.a}; }
 Cx Derivative(const JetComplex& z) { return {z.re.v[0], z.im.v[0]}; }
 
 TrackParameters<Jet> ToJet(const TrackParameters<double>& t) {
-  TrackParameters<Jet> out;
-  out.rho = Jet(t.rho);
-  out.A = Jet(t.A);
-  out.I = Jet(t.I);
-  out.E = Jet(t.E);
-  out.s = Jet(t.s);
-  out.k = Jet(t.k);
-  return out;
+  return CastTrack<Jet>(t, [](double x) { return Jet(x); });
 }
 
 /// Track roots with the Jet lane, labelled on the proper sheet: sign labels

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -50,6 +51,114 @@ std::string PointerOf(const ParameterInfo& info) {
 
 std::string Hint(const ParameterInfo& info) {
   return std::string(info.description) + ", " + info.unit;
+}
+
+NumberSpec SpecOf(const FoundationParameterInfo& info) {
+  return NumberSpec{
+      info.description,
+      info.unit,
+      info.positive ? NumberSign::kPositive : NumberSign::kNonNegative};
+}
+
+constexpr FoundationModel kFoundationModels[] = {FoundationModel::kWinkler,
+                                                 FoundationModel::kTwoLayer,
+                                                 FoundationModel::kThreeLayer};
+
+// The keys of /track/foundation for `model`: "model" and its layer values.
+std::vector<KeySpec> FoundationKeys(FoundationModel model) {
+  std::vector<KeySpec> keys{
+      KeySpec{"model", true, "\"winkler\", \"two_layer\" or \"three_layer\""}};
+  const auto& table = FoundationParameterTable();
+  for (int i = 0; i < kNumFoundationParameters; ++i) {
+    if (!FoundationUses(model, i)) continue;
+    keys.push_back(
+        KeySpec{table[i].name,
+                true,
+                std::string(table[i].description) + ", " + table[i].unit});
+  }
+  return keys;
+}
+
+// The foundation model of the track object `track` (kWinkler when it has no
+// "foundation"). Validates the structure of /track/foundation.
+FoundationModel ReadFoundationModel(const json& track, const JsonPath& at) {
+  if (!track.is_object() || !track.contains("foundation")) {
+    return FoundationModel::kWinkler;
+  }
+  const json& f = track.at("foundation");
+  const JsonPath f_at = at.Child("foundation");
+  if (!f.is_object()) {
+    ReadObjectKeys(f,
+                   f_at,
+                   "the track foundation",
+                   FoundationKeys(FoundationModel::kWinkler));
+  }
+  if (!f.contains("model")) {
+    f_at.Fail(
+        "the track foundation has no \"model\": expected \"winkler\", "
+        "\"two_layer\" or \"three_layer\" (docs/parameters.md)");
+  }
+  const json& name = f.at("model");
+  const std::string text = name.is_string() ? name.get<std::string>() : "";
+  for (FoundationModel model : kFoundationModels) {
+    if (text != FoundationModelName(model)) continue;
+    // A layer value of a richer model is named as such, not just "unknown".
+    const auto& table = FoundationParameterTable();
+    for (int i = 0; i < kNumFoundationParameters; ++i) {
+      if (f.contains(table[i].name) && !FoundationUses(model, i)) {
+        f_at.Child(table[i].name)
+            .Fail(std::string(table[i].name) + " (" + table[i].description +
+                  ") is a layer of the " +
+                  (table[i].min_mass_layers == 1 ? "two_layer and three_layer "
+                                                   "models"
+                                                 : "three_layer model") +
+                  ", not of " + text + ": remove it or change \"model\"");
+      }
+    }
+    ReadObjectKeys(f, f_at, "the track foundation", FoundationKeys(model));
+    return model;
+  }
+  f_at.Child("model").Fail(
+      DescribeJsonValue(name) +
+      ": expected \"winkler\" (one damped layer s, k: the paper's model), "
+      "\"two_layer\" (pad, sleeper mass, ballast) or \"three_layer\" (pad, "
+      "sleeper mass, ballast, ballast mass, subgrade)");
+}
+
+// The keys of /track: the paper's, with s and k only for the Winkler model.
+std::vector<KeySpec> TrackKeys(FoundationModel model) {
+  std::vector<KeySpec> keys;
+  for (const ParameterInfo& info : ParameterTable()) {
+    if (std::string("track") != info.group) continue;
+    const std::string name = info.name;
+    const bool winkler_only = name == "s" || name == "k";
+    keys.push_back(KeySpec{
+        name, !winkler_only || model == FoundationModel::kWinkler, Hint(info)});
+  }
+  keys.push_back(KeySpec{"foundation",
+                         false,
+                         "the foundation model and its layers (default "
+                         "{\"model\": \"winkler\"}: s and k)"});
+  return keys;
+}
+
+// A layered foundation replaces s and k; either one given is refused.
+void RefuseWinklerValues(const json& track,
+                         const JsonPath& at,
+                         FoundationModel model) {
+  if (model == FoundationModel::kWinkler) return;
+  for (const char* key : {"s", "k"}) {
+    if (!track.contains(key)) continue;
+    at.Child(key).Fail(
+        std::string(key) + " is the single Winkler layer's " +
+        (key[0] == 's' ? "stiffness" : "damping") +
+        ", but track.foundation.model = " + FoundationModelName(model) +
+        " describes the foundation by its layers (s_pad, k_pad, m_sleeper, "
+        "s_ballast, k_ballast, ...): remove " +
+        key +
+        " (a value here would "
+        "be silently ignored or contradict the layers)");
+  }
 }
 
 // The keys of one group ("" = the top-level parameters, i.e. v) in paper order.
@@ -121,7 +230,7 @@ void CheckDerivedQuantitiesRepresentable(const Parameters<double>& p,
     const char* pointer;  // reported location: the dominant input
     const char* inputs;
     bool may_be_zero;
-  } derived[] = {
+  } derived_all[] = {
       {d.EI,
        "bending stiffness E I",
        "N m^2",
@@ -177,7 +286,13 @@ void CheckDerivedQuantitiesRepresentable(const Parameters<double>& p,
        "/v and /track/k",
        true},
   };
-  for (const auto& q : derived) {
+  const bool winkler = p.track.foundation == FoundationModel::kWinkler;
+  for (const auto& q : derived_all) {
+    // s and k exist only in the Winkler model (NaN otherwise).
+    const std::string inputs = q.inputs;
+    const bool uses_s_or_k = inputs.find("/track/s") != std::string::npos ||
+                             inputs.find("/track/k") != std::string::npos;
+    if (!winkler && uses_s_or_k) continue;
     if (std::isfinite(q.value) && (q.value > 0.0 || q.may_be_zero)) continue;
     JsonPath{root.file, root.pointer + q.pointer}.Fail(
         Rebased(q.inputs, root.pointer) + " give a " + q.name + " of " +
@@ -187,11 +302,76 @@ void CheckDerivedQuantitiesRepresentable(const Parameters<double>& p,
   }
 }
 
+// /track/foundation of a layered track (nothing for the Winkler default, so
+// that its files keep their bytes).
+void WriteFoundation(const TrackParameters<double>& track,
+                     nlohmann::ordered_json* out) {
+  if (track.foundation == FoundationModel::kWinkler) return;
+  nlohmann::ordered_json f = nlohmann::ordered_json::object();
+  f["model"] = FoundationModelName(track.foundation);
+  const auto& table = FoundationParameterTable();
+  ForEachFoundationParameter(track.layers, [&](int i, const double& x) {
+    if (!FoundationUses(track.foundation, i)) return;
+    RAILID_CHECK(std::isfinite(x), "layer " << table[i].name << " = " << x);
+    f[table[i].name] = x;
+  });
+  (*out)["foundation"] = f;
+}
+
+// Parses the finite number of "name=text" for `option`; `unit` words errors.
+double OverrideValue(const std::string& assignment,
+                     const std::string& unit,
+                     const std::string& option) {
+  const std::size_t eq = assignment.find('=');
+  const std::string text = assignment.substr(eq + 1);
+  std::size_t used = 0;
+  double value = 0.0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (text.empty() || used != text.size() || !std::isfinite(value)) {
+    throw InputError("",
+                     option,
+                     "\"" + assignment + "\": expected a finite number in " +
+                         unit + " for " + assignment.substr(0, eq));
+  }
+  return value;
+}
+
+// `j` with the foundation layer value `extended` (43..50) set from
+// `assignment`; the layer must belong to p's foundation model.
+nlohmann::ordered_json WithLayerOverride(const Parameters<double>& p,
+                                         nlohmann::ordered_json j,
+                                         const std::string& assignment,
+                                         int extended,
+                                         const std::string& option) {
+  const int layer = extended - kNumParameters;
+  const FoundationParameterInfo& info = FoundationParameterTable()[layer];
+  if (!FoundationUses(p.track.foundation, layer)) {
+    throw InputError("",
+                     option,
+                     "\"" + assignment + "\": " + info.name + " (" +
+                         info.description +
+                         ") is not a layer of track.foundation.model = " +
+                         FoundationModelName(p.track.foundation));
+  }
+  j["track"]["foundation"][info.name] =
+      OverrideValue(assignment, info.unit, option);
+  return j;
+}
+
 }  // namespace
 
 std::optional<NumberSpec> ParameterSpecAt(const std::string& pointer) {
   for (const ParameterInfo& info : ParameterTable()) {
     if (pointer == PointerOf(info)) return SpecOf(info);
+  }
+  for (const FoundationParameterInfo& info : FoundationParameterTable()) {
+    if (pointer == std::string("/track/foundation/") + info.name) {
+      return SpecOf(info);
+    }
   }
   if (pointer == "/g") return GravitySpec();
   return std::nullopt;
@@ -217,23 +397,41 @@ Parameters<double> ParametersFromJson(const json& j,
   // Structure first (all groups), so that a misspelt or misplaced key is
   // reported as such rather than as a missing value.
   ReadObjectKeys(j, root, "the parameter set", TopLevelKeys());
+  const JsonPath track_at = root.Child("track");
+  const FoundationModel model = ReadFoundationModel(j.at("track"), track_at);
+  RefuseWinklerValues(j.at("track"), track_at, model);
   for (const Group& group : kGroups) {
     ReadObjectKeys(j.at(group.key),
                    root.Child(group.key),
                    group.what,
-                   GroupKeys(group.key));
+                   std::string(group.key) == "track" ? TrackKeys(model)
+                                                     : GroupKeys(group.key));
   }
   Parameters<double> p;
+  p.track.foundation = model;
   const auto& table = ParameterTable();
   ForEachParameter(p, [&](int i, double& x) {
     const ParameterInfo& info = table[i];
     const std::string group = info.group;
-    if (group.empty()) {
+    if (group == "track" && !j.at("track").contains(info.name)) {
+      x = std::numeric_limits<double>::quiet_NaN();  // s, k of a layered track
+    } else if (group.empty()) {
       x = ReadNumberMember(j, info.name, root, SpecOf(info));
     } else {
       x = ReadNumberMember(
           j.at(group), info.name, root.Child(group), SpecOf(info));
     }
+  });
+  const auto& layer_table = FoundationParameterTable();
+  ForEachFoundationParameter(p.track.layers, [&](int i, double& x) {
+    if (!FoundationUses(model, i)) {
+      x = std::numeric_limits<double>::quiet_NaN();
+      return;
+    }
+    x = ReadNumberMember(j.at("track").at("foundation"),
+                         layer_table[i].name,
+                         track_at.Child("foundation"),
+                         SpecOf(layer_table[i]));
   });
   p.g = ReadOptionalNumberMember(j, "g", root, GravitySpec(), kDefaultGravity);
   CheckBogiesDoNotOverlap(p, root);
@@ -244,14 +442,23 @@ Parameters<double> ParametersFromJson(const json& j,
 nlohmann::ordered_json ParametersToJson(const Parameters<double>& p) {
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   const auto& table = ParameterTable();
+  const FoundationModel model = p.track.foundation;
   ForEachParameter(p, [&](int i, const double& x) {
     const ParameterInfo& info = table[i];
-    RAILID_CHECK(std::isfinite(x), "parameter " << info.name << " = " << x);
     const std::string group = info.group;
+    const std::string name = info.name;
+    if (model != FoundationModel::kWinkler && group == "track" &&
+        (name == "s" || name == "k")) {
+      return;  // replaced by the layers
+    }
+    RAILID_CHECK(std::isfinite(x), "parameter " << info.name << " = " << x);
     if (group.empty()) {
       out[info.name] = x;
     } else {
       out[group][info.name] = x;
+    }
+    if (name == "k" || (name == "E" && model != FoundationModel::kWinkler)) {
+      WriteFoundation(p.track, &out["track"]);
     }
   });
   RAILID_CHECK(std::isfinite(p.g), "g = " << p.g);
@@ -266,9 +473,17 @@ Parameters<double> ApplyParameterOverrides(
   nlohmann::ordered_json j = ParametersToJson(p);
   std::vector<std::string> names;
   for (const ParameterInfo& info : ParameterTable()) names.push_back(info.name);
+  for (const auto& info : FoundationParameterTable()) {
+    names.push_back(info.name);
+  }
   for (const std::string& assignment : assignments) {
     const std::size_t eq = assignment.find('=');
     const std::string name = assignment.substr(0, eq);
+    const int extended = ExtendedParameterIndex(name);
+    if (eq != std::string::npos && extended >= kNumParameters) {
+      j = WithLayerOverride(p, j, assignment, extended, option);
+      continue;
+    }
     const int index = ParameterIndex(name);
     if (eq == std::string::npos || index < 0) {
       const std::string hint = ClosestName(name, names);
@@ -280,21 +495,8 @@ Parameters<double> ApplyParameterOverrides(
               "paper parameters" +
               (hint.empty() ? "" : " (did you mean " + hint + "?)"));
     }
-    const std::string text = assignment.substr(eq + 1);
-    std::size_t used = 0;
-    double value = 0.0;
-    try {
-      value = std::stod(text, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
     const ParameterInfo& info = ParameterTable()[index];
-    if (text.empty() || used != text.size() || !std::isfinite(value)) {
-      throw InputError("",
-                       option,
-                       "\"" + assignment + "\": expected a finite number in " +
-                           std::string(info.unit) + " for " + name);
-    }
+    const double value = OverrideValue(assignment, info.unit, option);
     if (std::string(info.group).empty()) {
       j[name] = value;
     } else {

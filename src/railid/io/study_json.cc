@@ -325,13 +325,18 @@ void ReadObjective(const json& j, const JsonPath& at, Objective* o) {
 
 Parameters<double> ReadStudyParams(const json& j, const JsonPath& at) {
   if (j.is_string()) {
-    return LoadParametersFile(ResolveReferencedFile(
-        j,
-        at,
-        "the parameter file",
-        "a railid parameter set (JSON, docs/parameters.md)"));
+    const std::string path =
+        ResolveReferencedFile(j,
+                              at,
+                              "the parameter file",
+                              "a railid parameter set (JSON, docs/parameters.md)");
+    const Parameters<double> p = LoadParametersFile(path);
+    RequireWinklerFoundation(p.track, "design-study", path);
+    return p;
   }
-  return ParametersFromJson(j, at.file, at.pointer);
+  const Parameters<double> p = ParametersFromJson(j, at.file, at.pointer);
+  RequireWinklerFoundation(p.track, "design-study", at.file, at.pointer);
+  return p;
 }
 
 std::vector<DesignVariable> ReadVariables(const json& j,

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "railid/params/parameters.h"
 
+#include "railid/core/error.h"
+
 namespace railid {
 
 const std::array<ParameterInfo, kNumParameters>& ParameterTable() {
@@ -62,6 +64,62 @@ int ParameterIndex(const std::string& name) {
     if (name == table[i].name) return i;
   }
   return -1;
+}
+
+const char* FoundationModelName(FoundationModel model) {
+  switch (model) {
+    case FoundationModel::kWinkler:
+      return "winkler";
+    case FoundationModel::kTwoLayer:
+      return "two_layer";
+    case FoundationModel::kThreeLayer:
+      return "three_layer";
+  }
+  return "winkler";
+}
+
+const std::array<FoundationParameterInfo, kNumFoundationParameters>&
+FoundationParameterTable() {
+  static const std::array<FoundationParameterInfo, kNumFoundationParameters>
+      table = {{
+          {"s_pad", "N/m^2", "rail-pad stiffness (both rails)", true, 1},
+          {"k_pad", "N s/m^2", "rail-pad damping (both rails)", false, 1},
+          {"m_sleeper", "kg/m", "sleeper mass per metre of track", true, 1},
+          {"s_ballast", "N/m^2", "ballast stiffness (both rails)", true, 1},
+          {"k_ballast", "N s/m^2", "ballast damping (both rails)", false, 1},
+          {"m_ballast", "kg/m", "ballast mass per metre of track", true, 2},
+          {"s_subgrade", "N/m^2", "subgrade stiffness (both rails)", true, 2},
+          {"k_subgrade", "N s/m^2", "subgrade damping (both rails)", false, 2},
+      }};
+  return table;
+}
+
+int ExtendedParameterIndex(const std::string& name) {
+  const int paper = ParameterIndex(name);
+  if (paper >= 0) return paper;
+  const auto& table = FoundationParameterTable();
+  for (int i = 0; i < kNumFoundationParameters; ++i) {
+    if (name == table[i].name) return kNumParameters + i;
+  }
+  return -1;
+}
+
+const char* ExtendedParameterName(int index) {
+  if (index < kNumParameters) return ParameterTable()[index].name;
+  return FoundationParameterTable()[index - kNumParameters].name;
+}
+
+void RequireWinklerFoundation(const TrackParameters<double>& track,
+                              const std::string& engine,
+                              const std::string& file,
+                              const std::string& pointer) {
+  if (track.foundation == FoundationModel::kWinkler) return;
+  throw InputError(file,
+                   pointer + "/track/foundation/model",
+                   std::string("track.foundation.model = ") +
+                       FoundationModelName(track.foundation) + ": the " +
+                       engine +
+                       " engine supports only winkler so far (issue 17)");
 }
 
 }  // namespace railid

@@ -12,10 +12,15 @@
 #include <string>
 
 #include "railid/core/constants.h"
+#include "railid/params/foundation.h"
 
 namespace railid {
 
-/// Beam on damped Winkler foundation, both rails together (paper eq. 2).
+/// Beam on a damped foundation, both rails together: the paper's Winkler
+/// layer (eq. 2) or, with `foundation` != kWinkler, the layered track of
+/// `layers` (issue 17). s and k belong to the Winkler model only: a layered
+/// parameter file has none, and its loader leaves them NaN so that no engine
+/// can use them by accident.
 template <typename T>
 struct TrackParameters {
   T rho = T(7850.0);  ///< rail density [kg/m^3]
@@ -24,6 +29,10 @@ struct TrackParameters {
   T E = T(2.1e11);    ///< Young's modulus [Pa]
   T s = T(1.0e8);     ///< foundation stiffness [N/m^2]
   T k = T(1.0e5);     ///< foundation viscous damping [N s/m^2]
+  /// Which foundation model is below the rail.
+  FoundationModel foundation = FoundationModel::kWinkler;
+  /// Layer values of a layered foundation (not read for kWinkler).
+  FoundationLayers<T> layers;
 };
 
 /// Four-axle bogie vehicle (paper Fig. 1). Arrays are zero-based: l[0] is the
@@ -66,6 +75,25 @@ W ContactImpedance(const ContactParameters<T>& contact, const W& w) {
   return contact.sH + contact.kH * w;
 }
 
+/// `track` with another scalar type, each value through `convert` (as
+/// Parameters::Cast), the foundation model and all layer values included.
+template <typename U, typename T, typename Convert>
+TrackParameters<U> CastTrack(const TrackParameters<T>& track, Convert convert) {
+  TrackParameters<U> out;
+  out.rho = convert(track.rho);
+  out.A = convert(track.A);
+  out.I = convert(track.I);
+  out.E = convert(track.E);
+  out.s = convert(track.s);
+  out.k = convert(track.k);
+  out.foundation = track.foundation;
+  std::array<U, kNumFoundationParameters> values;
+  ForEachFoundationParameter(
+      track.layers, [&](int i, const T& x) { values[i] = convert(x); });
+  ForEachFoundationParameter(out.layers, [&](int i, U& x) { x = values[i]; });
+  return out;
+}
+
 /// The 43 parameters of the paper plus gravity.
 template <typename T>
 struct Parameters {
@@ -103,6 +131,26 @@ const std::array<ParameterInfo, kNumParameters>& ParameterTable();
 /// Index (0..42) of a paper name, or -1 when there is none.
 int ParameterIndex(const std::string& name);
 
+/// The paper's 43 entries followed by the 8 layer values of the foundation
+/// (s_pad = 43 ... k_subgrade = 50): the names `--free`, studies and
+/// overrides may use. Indices below kNumParameters are ParameterIndex's.
+inline constexpr int kNumExtendedParameters =
+    kNumParameters + kNumFoundationParameters;
+
+/// Index (0..50) of a paper or foundation-layer name, or -1.
+int ExtendedParameterIndex(const std::string& name);
+
+/// Name of extended entry `index` (0..50).
+const char* ExtendedParameterName(int index);
+
+/// Throws InputError(file, pointer + "/track/foundation/model", ...) unless
+/// the foundation is kWinkler: `engine` ("static solution") has no layered
+/// track yet (issue 17), and must never fall back on s, k.
+void RequireWinklerFoundation(const TrackParameters<double>& track,
+                              const std::string& engine,
+                              const std::string& file,
+                              const std::string& pointer = "");
+
 /// Calls f(index, value&) for the 43 entries of p in the paper's order.
 template <typename T, typename F>
 void ForEachParameter(Parameters<T>& p, F&& f) {
@@ -138,12 +186,24 @@ T& ParameterByIndex(Parameters<T>& p, int index) {
   return *found;  // index validated by callers (ParameterIndex)
 }
 
+/// Extended entry `index` (0..50): a paper entry or a foundation layer value.
+template <typename T>
+T& ExtendedParameterByIndex(Parameters<T>& p, int index) {
+  if (index < kNumParameters) return ParameterByIndex(p, index);
+  T* found = nullptr;
+  ForEachFoundationParameter(p.track.layers, [&](int i, T& x) {
+    if (kNumParameters + i == index) found = &x;
+  });
+  return *found;  // index validated by callers (ExtendedParameterIndex)
+}
+
 template <typename T>
 template <typename U, typename Convert>
 Parameters<U> Parameters<T>::Cast(Convert convert) const {
   Parameters<U> out;
   ForEachParameter(
       *this, [&](int i, const T& x) { ParameterByIndex(out, i) = convert(x); });
+  out.track = CastTrack<U>(track, convert);
   out.g = convert(g);
   return out;
 }

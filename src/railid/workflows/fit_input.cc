@@ -9,6 +9,7 @@ namespace railid {
 Dataset LoadFitDataset(const std::string& path,
                        const std::vector<std::string>& start) {
   Dataset dataset = LoadDatasetFile(path);
+  RequireWinklerFoundation(dataset.params.track, "fit", path, "/params");
   dataset.params = ApplyParameterOverrides(dataset.params, start, "start");
   if (!dataset.irregularity) {
     throw InputError(
