@@ -31,27 +31,41 @@ TrackParameters<double> Track(FoundationModel model) {
 constexpr double kSpeed = 50.0;
 const Complex<double> kFrequency(-20.0, 285.0);
 
-void BM_LayeredRoots(benchmark::State& state) {
-  const TrackParameters<double> t =
-      Track(state.range(0) == 1 ? FoundationModel::kTwoLayer
-                                : FoundationModel::kThreeLayer);
+void Roots(benchmark::State& state, FoundationModel model) {
+  const TrackParameters<double> t = Track(model);
   for (auto _ : state) {
     benchmark::DoNotOptimize(SolveLayeredRoots(t, kSpeed, kFrequency));
   }
 }
-BENCHMARK(BM_LayeredRoots)->Arg(1)->Arg(2);
 
-void BM_LayeredRootsAndReceptanceMatrix(benchmark::State& state) {
-  const TrackParameters<double> t =
-      Track(state.range(0) == 1 ? FoundationModel::kTwoLayer
-                                : FoundationModel::kThreeLayer);
+void RootsAndReceptanceMatrix(benchmark::State& state, FoundationModel model) {
+  const TrackParameters<double> t = Track(model);
   const std::array<double, 4> L = Derive(Parameters<double>()).L;
   for (auto _ : state) {
     const LayeredRoots<double> roots = SolveLayeredRoots(t, kSpeed, kFrequency);
     benchmark::DoNotOptimize(LayeredReceptanceMatrix(roots, L));
   }
 }
-BENCHMARK(BM_LayeredRootsAndReceptanceMatrix)->Arg(1)->Arg(2);
+
+void BM_TwoLayerRoots(benchmark::State& state) {
+  Roots(state, FoundationModel::kTwoLayer);
+}
+BENCHMARK(BM_TwoLayerRoots);
+
+void BM_ThreeLayerRoots(benchmark::State& state) {
+  Roots(state, FoundationModel::kThreeLayer);
+}
+BENCHMARK(BM_ThreeLayerRoots);
+
+void BM_TwoLayerRootsAndReceptanceMatrix(benchmark::State& state) {
+  RootsAndReceptanceMatrix(state, FoundationModel::kTwoLayer);
+}
+BENCHMARK(BM_TwoLayerRootsAndReceptanceMatrix);
+
+void BM_ThreeLayerRootsAndReceptanceMatrix(benchmark::State& state) {
+  RootsAndReceptanceMatrix(state, FoundationModel::kThreeLayer);
+}
+BENCHMARK(BM_ThreeLayerRootsAndReceptanceMatrix);
 
 }  // namespace
 }  // namespace railid

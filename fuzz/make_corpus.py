@@ -106,6 +106,22 @@ def supports():
                   {"x_start": 30, "x_end": 31.5, "pad_stiffness": 2e8}])))
 
 
+def layered_params():
+    """The Manchester set on the published layered track (issue 17)."""
+    with open(os.path.join(ROOT, "datasets", "params", "manchester_ballasted.json")) as f:
+        base = json.load(f)
+    for model in ("two_layer", "three_layer"):
+        p = json.loads(json.dumps(base))
+        del p["track"]["s"], p["track"]["k"]
+        layers = {"model": model, "s_pad": 2.1667e8, "k_pad": 2.5e5, "m_sleeper": 418.3,
+                  "s_ballast": 1.653e8, "k_ballast": 6.79e4}
+        if model == "three_layer":
+            layers.update({"s_ballast": 4.592e8, "k_ballast": 1.96e5, "m_ballast": 1771.0,
+                           "s_subgrade": 2.583e8, "k_subgrade": 1.038e5})
+        p["track"]["foundation"] = layers
+        write("params", f"layered_{model}.json", json.dumps(p) + "\n")
+
+
 def csvs():
     rows = [(n / 2048, 1.1e5 + 10 * n, 1.09e5 - 7 * n, 1.12e5 + n, 1.1e5) for n in range(12)]
     write("csv", "forces_time.csv", "t [s],F1 [N],F2 [N],F3 [N],F4 [N]\n" +
@@ -121,6 +137,7 @@ def csvs():
 
 def main():
     copy_folder("params", "datasets/params/*.json")
+    layered_params()
     copy_folder("study", "datasets/studies/*.json")
     datasets()
     irregularities()

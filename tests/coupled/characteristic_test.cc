@@ -59,7 +59,14 @@ Parameters<double> Load(const std::string& name) {
 /// The track of the root-finding notes, sec. 6.3 (SI): EI = 6.42e6,
 /// rhoA = 60.3, s = 1e8, k = 5e4.
 TrackParameters<double> NotesTrack() {
-  return TrackParameters<double>{60.3, 1.0, 1.0, 6.42e6, 1e8, 5e4};
+  TrackParameters<double> t;
+  t.rho = 60.3;
+  t.A = 1.0;
+  t.I = 1.0;
+  t.E = 6.42e6;
+  t.s = 1e8;
+  t.k = 5e4;
+  return t;
 }
 
 /// s and EI times `scale` (beta = (s/4EI)^(1/4) unchanged, the track

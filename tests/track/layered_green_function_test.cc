@@ -424,8 +424,10 @@ TEST(LayeredGreenFunction, ClosePairTaylorFormIsTheDividedDifference) {
   // Below kCloseRatio LayeredGreenDerivative takes the Taylor form and stays
   // continuous with the plain sum just above it.
   roots.lambda[1] = Complex<double>::FromDouble(l0 * (1.0 + 1.01e-3));
+  layered_internal::ComputeResidues(&roots);
   const Cx above = B(roots, 0.5);
   roots.lambda[1] = Complex<double>::FromDouble(l0 * (1.0 + 0.99e-3));
+  layered_internal::ComputeResidues(&roots);
   const Cx below = B(roots, 0.5);
   EXPECT_LE(std::abs(above - below), 1e-4 * std::abs(above));
 }

@@ -33,9 +33,11 @@ using Coefficients = std::array<Cx, kMaxLayeredDegree + 1>;
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 // Aberth sweeps from the asymptotic starts (they usually need 3 to 6).
 constexpr int kMaxSweeps = 40;
+// Relative step below which the Aberth iteration stops.
+constexpr double kConverged = 1e-9;
 // Wake roots beyond this multiple of beta are dropped (v treated as 0): their
-// residues vanish like v^7 and e^{lambda xi} underflows for |xi| > 1e-28 m.
-constexpr double kWakeLimit = 1e30;
+// residues vanish like v^7 and e^{lambda xi} underflows for |xi| > 1e-18 m.
+constexpr double kWakeLimit = 1e20;
 
 void Evaluate(const Coefficients& c, int degree, const Cx& z, Cx* p, Cx* dp) {
   Cx value = c[degree];
@@ -51,10 +53,12 @@ void Evaluate(const Coefficients& c, int degree, const Cx& z, Cx* p, Cx* dp) {
 double BackwardError(const Coefficients& c, int degree, const Cx& z) {
   Cx p, dp;
   Evaluate(c, degree, z, &p, &dp);
-  const double r = std::abs(z);
-  double den = std::abs(c[degree]);
-  for (int n = degree - 1; n >= 0; --n) den = den * r + std::abs(c[n]);
-  return den > 0.0 ? std::abs(p) / den : 0.0;
+  // |x| as sqrt(norm): no hypot (the values are far from overflow).
+  const auto abs = [](const Cx& x) { return std::sqrt(std::norm(x)); };
+  const double r = abs(z);
+  double den = abs(c[degree]);
+  for (int n = degree - 1; n >= 0; --n) den = den * r + abs(c[n]);
+  return den > 0.0 ? abs(p) / den : 0.0;
 }
 
 double WorstBackwardError(const Coefficients& c, int degree, const Roots& z) {
@@ -75,32 +79,39 @@ double WorstBackwardError(const Coefficients& c, int degree, const Roots& z) {
 // two cannot settle on one root). With `guarded`, a step is kept only when
 // |p| decreases (polishing); otherwise every step is taken (the starts may be
 // far). Stops when no root moves by more than a few ulps.
+// a / b without the C99 Annex G special cases of std::complex division (the
+// operands here are finite and far from overflow: |lambda| <= kWakeLimit).
+Cx Divide(const Cx& a, const Cx& b) { return a * std::conj(b) / std::norm(b); }
+
 void Aberth(const Coefficients& c, int degree, bool guarded, Roots* z) {
   for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
-    double moved = 0.0;
+    double moved = 0.0;  // largest |step|^2 / |z|^2 of the sweep
     for (int j = 0; j < degree; ++j) {
       Cx p, dp;
       Evaluate(c, degree, (*z)[j], &p, &dp);
       if (p == Cx(0.0)) continue;
       Cx repulsion(0.0);
       for (int k = 0; k < degree; ++k) {
-        if (k != j && (*z)[j] != (*z)[k])
-          repulsion += 1.0 / ((*z)[j] - (*z)[k]);
+        if (k != j && (*z)[j] != (*z)[k]) {
+          repulsion += Divide(Cx(1.0), (*z)[j] - (*z)[k]);
+        }
       }
       const Cx den = dp - p * repulsion;
       if (den == Cx(0.0)) continue;
-      const Cx candidate = (*z)[j] - p / den;
+      const Cx step = Divide(p, den);
+      const Cx candidate = (*z)[j] - step;
       if (guarded) {
         Cx p_new, dp_new;
         Evaluate(c, degree, candidate, &p_new, &dp_new);
-        if (!(std::abs(p_new) < std::abs(p))) continue;
+        if (!(std::norm(p_new) < std::norm(p))) continue;
       }
-      moved = std::max(
-          moved,
-          std::abs(candidate - (*z)[j]) / std::max(std::abs(candidate), kEps));
+      moved = std::max(moved,
+                       std::norm(step) / std::max(std::norm(candidate), kEps));
       (*z)[j] = candidate;
     }
-    if (moved <= 4.0 * kEps) break;
+    // Cubic convergence: after a step of 1e-9 the error is far below eps
+    // (and SolveLayeredRoots adds a Newton step).
+    if (moved <= kConverged * kConverged) break;
   }
 }
 
@@ -162,15 +173,17 @@ std::array<Cx, 4> MassLayerResonances(const TrackParameters<double>& track,
 int AsymptoticStarts(const TrackParameters<double>& track,
                      double v,
                      const Cx& w,
+                     const Coefficients& c,
+                     const Cx& rail_at_zero,
                      int layers,
                      Roots* z,
                      bool* drop_wake) {
   *drop_wake = v == 0.0;
-  const LayeredPolynomials<double> at_rest =
-      BuildLayeredPolynomials(track, 0.0, Complex<double>::FromDouble(w));
-  const Cx lead = ToStd(at_rest.characteristic[4]);  // EI M
+  // At lambda = 0, p = w for every v: P(0) = c[0], and the v = 0 quartic's
+  // leading coefficient is EI M(w), M(w) the rail numerator at lambda = 0.
+  const Cx lead = track.E * track.I * rail_at_zero;
   if (lead == Cx(0.0)) return 0;
-  const Cx root = std::pow(-ToStd(at_rest.characteristic[0]) / lead, 0.25);
+  const Cx root = std::pow(-c[0] / lead, 0.25);
   const Cx i(0.0, 1.0);
   (*z)[0] = root;
   (*z)[1] = i * root;
@@ -195,6 +208,7 @@ double SolveLayeredDouble(
     double v,
     std::complex<double> w,
     const LambdaPolynomial<double>& c_in,
+    std::complex<double> rail_at_zero,
     int degree,
     std::array<std::complex<double>, kMaxLayeredDegree>* roots,
     int* count) {
@@ -207,7 +221,8 @@ double SolveLayeredDouble(
   const int layers = (degree - 4) / 2;
   Roots z{};
   bool drop_wake = false;
-  const int starts = AsymptoticStarts(track, v, w, layers, &z, &drop_wake);
+  const int starts =
+      AsymptoticStarts(track, v, w, c, rail_at_zero, layers, &z, &drop_wake);
   // v = 0 (exactly zero upper coefficients) or a wake beyond kWakeLimit: the
   // degree-4 limit.
   const int n = drop_wake ? 4 : degree;

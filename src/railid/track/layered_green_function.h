@@ -42,6 +42,10 @@ struct LayeredRoots {
   int degree = 0;  ///< number of roots used: 4 + 2n, or 4 at v = 0
   /// P and the numerators at (v, w), for the residues.
   LayeredPolynomials<T> polynomials;
+  /// N(lambda_j) / P'(lambda_j) for the rail and the sleeper numerator, from
+  /// layered_internal::ComputeResidues (P' as the product over the roots).
+  std::array<Complex<T>, kMaxLayeredDegree> rail_residue;
+  std::array<Complex<T>, kMaxLayeredDegree> sleeper_residue;
   /// False unless the split is 2 + (degree - 2) with no root on (numerically
   /// at) Re lambda = 0 and the roots converged: w left of the sign-selection
   /// abscissa or on the undamped continuous spectrum. Do not evaluate then.
@@ -96,13 +100,15 @@ namespace layered_internal {
 
 /// Roots in double of P (coefficients c, nominal degree `degree`, 4 when
 /// the coefficients above lambda^4 are zero), from the v -> 0 asymptotic
-/// starts for `track` or from the companion matrix. Returns the number of
-/// roots (the effective degree) in *count and the worst backward error.
+/// starts for `track` (rail_at_zero: the rail numerator at lambda = 0, i.e.
+/// M(w)) or from the companion matrix. Returns the number of roots (the
+/// effective degree) in *count and the worst backward error.
 double SolveLayeredDouble(
     const TrackParameters<double>& track,
     double v,
     std::complex<double> w,
     const LambdaPolynomial<double>& c,
+    std::complex<double> rail_at_zero,
     int degree,
     std::array<std::complex<double>, kMaxLayeredDegree>* roots,
     int* count);

@@ -25,6 +25,14 @@ inline constexpr double kCloseRatio = track_internal::kCloseRootRatio;
 /// converged root in double.
 inline constexpr double kMaxBackwardError = 1e-11;
 
+/// Whether a and b are closer than kCloseRatio max(|a|, |b|) (squared norms:
+/// no hypot on the hot path).
+inline bool Close(const std::complex<double>& a,
+                  const std::complex<double>& b) {
+  return std::norm(a - b) <
+         kCloseRatio * kCloseRatio * std::max(std::norm(a), std::norm(b));
+}
+
 /// The value parts of a T-typed track.
 template <typename T>
 TrackParameters<double> ValueTrack(const TrackParameters<T>& t) {
@@ -45,14 +53,12 @@ std::array<Complex<T>, K> ShiftedCoefficients(const LambdaPolynomial<T>& c,
   return out;
 }
 
-/// One residue term lambda^n e^{lambda xi} num(lambda) / P'(lambda), with
-/// P'(lambda_j) = c_d prod_{k != j} (lambda_j - lambda_k).
+/// num(lambda_j) / P'(lambda_j), P'(lambda_j) = c_d prod_{k != j}
+/// (lambda_j - lambda_k).
 template <typename T>
-Complex<T> Residue(const LayeredRoots<T>& roots,
-                   const LambdaPolynomial<T>& num,
-                   int j,
-                   const T& xi,
-                   int n) {
+Complex<T> ResidueFactor(const LayeredRoots<T>& roots,
+                         const LambdaPolynomial<T>& num,
+                         int j) {
   const Complex<T>& l = roots.lambda[j];
   Complex<T> den = roots.polynomials.characteristic[roots.degree];
   for (int k = 0; k < roots.degree; ++k) {
@@ -60,7 +66,31 @@ Complex<T> Residue(const LayeredRoots<T>& roots,
   }
   Complex<T> value, slope;
   EvaluatePolynomial(num, l, &value, &slope);
-  return Exp(l * xi) * track_internal::Power(l, n) * value / den;
+  return value / den;
+}
+
+/// Fills rail_residue and sleeper_residue from the roots (again after any
+/// change of them).
+template <typename T>
+void ComputeResidues(LayeredRoots<T>* roots) {
+  for (int j = 0; j < roots->degree; ++j) {
+    roots->rail_residue[j] = ResidueFactor(*roots, roots->polynomials.rail, j);
+    roots->sleeper_residue[j] =
+        ResidueFactor(*roots, roots->polynomials.sleeper, j);
+  }
+}
+
+/// One residue term lambda^n e^{lambda xi} num(lambda) / P'(lambda) (the
+/// plain form, recomputed from the roots).
+template <typename T>
+Complex<T> Residue(const LayeredRoots<T>& roots,
+                   const LambdaPolynomial<T>& num,
+                   int j,
+                   const T& xi,
+                   int n) {
+  const Complex<T>& l = roots.lambda[j];
+  return Exp(l * xi) * track_internal::Power(l, n) *
+         ResidueFactor(roots, num, j);
 }
 
 /// The pair sum g[la, lb] of g(l) = l^n e^{l xi} num(l) / (c_d prod_{k not
@@ -120,8 +150,15 @@ LayeredRoots<T> SolveLayeredRoots(const TrackParameters<T>& track,
   const TrackParameters<double> t0 = layered_internal::ValueTrack(track);
   std::array<Cx, kMaxLayeredDegree> r0;
   int count = 0;
-  const double eta = layered_internal::SolveLayeredDouble(
-      t0, ValueOf(v), ToStd(w), c0, roots.polynomials.degree, &r0, &count);
+  const double eta =
+      layered_internal::SolveLayeredDouble(t0,
+                                           ValueOf(v),
+                                           ToStd(w),
+                                           c0,
+                                           ToStd(roots.polynomials.rail[0]),
+                                           roots.polynomials.degree,
+                                           &r0,
+                                           &count);
   for (int j = 1; j < count; ++j) {  // by Re lambda: the ahead set first
     for (int i = j; i > 0 && r0[i].real() < r0[i - 1].real(); --i) {
       std::swap(r0[i], r0[i - 1]);
@@ -137,7 +174,7 @@ LayeredRoots<T> SolveLayeredRoots(const TrackParameters<T>& track,
   bool on_axis = false;
   for (int j = 0; j < count; ++j) {
     if (r0[j].real() < 0.0) ++roots.num_ahead;
-    const double scale = std::max(std::abs(r0[j]), beta);
+    const double scale = std::sqrt(std::max(std::norm(r0[j]), beta * beta));
     if (!(std::abs(r0[j].real()) >
           track_internal::kImagAxisTolerance * scale)) {
       on_axis = true;
@@ -157,8 +194,7 @@ LayeredRoots<T> SolveLayeredRoots(const TrackParameters<T>& track,
     Complex<T> step = value / slope;
     bool close = false;
     for (int i = 0; i < count; ++i) {
-      if (i != j && std::abs(r0[j] - r0[i]) <
-                        layered_internal::kCloseRatio * std::abs(r0[j])) {
+      if (i != j && layered_internal::Close(r0[j], r0[i])) {
         close = true;
       }
     }
@@ -170,6 +206,7 @@ LayeredRoots<T> SolveLayeredRoots(const TrackParameters<T>& track,
   }
   roots.valid = !on_axis && roots.num_ahead == 2 &&
                 eta <= layered_internal::kMaxBackwardError;
+  layered_internal::ComputeResidues(&roots);
   return roots;
 }
 
@@ -184,6 +221,8 @@ Complex<T> LayeredGreenDerivative(const LayeredRoots<T>& roots,
   const LambdaPolynomial<T>& num = output == LayeredOutput::kRail
                                        ? roots.polynomials.rail
                                        : roots.polynomials.sleeper;
+  const auto& residue = output == LayeredOutput::kRail ? roots.rail_residue
+                                                       : roots.sleeper_residue;
   // sigma_j H(sigma_j xi): the ahead set (sigma = +1) for xi >= 0, the behind
   // set (sigma = -1) for xi < 0; only these exponentials are formed.
   const bool ahead = ValueOf(xi) >= 0.0;
@@ -197,9 +236,7 @@ Complex<T> LayeredGreenDerivative(const LayeredRoots<T>& roots,
     const std::complex<double> lj = ToStd(roots.lambda[j]);
     for (int k = j + 1; k < end && partner < 0; ++k) {
       const std::complex<double> lk = ToStd(roots.lambda[k]);
-      if (!done[k] &&
-          std::abs(lj - lk) < layered_internal::kCloseRatio *
-                                  std::max(std::abs(lj), std::abs(lk))) {
+      if (!done[k] && layered_internal::Close(lj, lk)) {
         partner = k;
       }
     }
@@ -207,7 +244,8 @@ Complex<T> LayeredGreenDerivative(const LayeredRoots<T>& roots,
       sum += layered_internal::ClosePairSum(roots, num, j, partner, xi, n);
       done[partner] = true;
     } else {
-      sum += layered_internal::Residue(roots, num, j, xi, n);
+      const Complex<T>& l = roots.lambda[j];
+      sum += Exp(l * xi) * track_internal::Power(l, n) * residue[j];
     }
     done[j] = true;
   }
