@@ -238,7 +238,14 @@ std::vector<Case> Cases() {
        {"d.json: /params/vehicle/m1: -1 is not a valid wheelset 1 mass",
         "positive number in kg"}},
       {"TruncatedDataset",
-       {{"d.json", [] { return DatasetText().substr(0, 5000); }}},
+       // Cut after a comma: a cut inside a number ("121127.") is a syntax
+       // error rather than the end of input, and where the 5000th byte falls
+       // depends on the length of the source path in the description.
+       {{"d.json",
+         [] {
+           const std::string text = DatasetText();
+           return text.substr(0, text.rfind(',', 5000) + 1);
+         }}},
        {"fit", "d.json"},
        {"d.json: line ", "unexpected end of input"}},
       {"ParameterFileGivenAsDataset",
