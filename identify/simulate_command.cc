@@ -222,6 +222,7 @@ void Run(const Options& a) {
     }
   }
   Parameters<double> p = LoadParametersFile(a.params_path);
+  RequireWinklerFoundation(p.track, "simulate (exact and fe)", a.params_path);
   p = ApplyParameterOverrides(p, a.set, "--set");
   p = WithSpeed(p, a.speed);
   ParseEngine(a, p, &o);

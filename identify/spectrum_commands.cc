@@ -136,6 +136,7 @@ void RunModes(const RegionOptions& o) {
   const SpectrumOptions options = ToSpectrumOptions(o);
   const Parameters<double> p =
       WithSpeed(LoadParametersFile(o.params_path), o.speed);
+  RequireWinklerFoundation(p.track, "spectrum (modes)", o.params_path);
   const Spectrum s = ComputeSpectrum(p, options);
   WriteResult(ModesToJson(s, p).dump(2) + "\n", o.out_path);
   if (!o.quiet)
@@ -160,6 +161,7 @@ void RunStability(const StabilityCommandOptions& o) {
   options.steps = o.steps;
   const Parameters<double> p = LoadParametersFile(o.region.params_path);
   ProgressLine progress("identify stability", o.region.quiet, o.verbose);
+  RequireWinklerFoundation(p.track, "stability", o.region.params_path);
   const StabilityResult r =
       ComputeStability(p, options, [&](int done, int total) {
         progress.Update(std::to_string(done) + "/" + std::to_string(total) +
@@ -200,6 +202,7 @@ void RunFree(const FreeCommandOptions& o) {
   }
   const Parameters<double> p =
       WithSpeed(LoadParametersFile(o.region.params_path), o.region.speed);
+  RequireWinklerFoundation(p.track, "free-response", o.region.params_path);
   const InitialConditions initial = LoadInitialConditionsFile(o.initial_path);
   const Spectrum s = ComputeSpectrum(p, options);
   const FreeResponse r = ComputeFreeResponse(p, s, initial, o.duration, o.rate);
