@@ -59,6 +59,7 @@ struct ProfileCommandOptions {
   uint64_t seed = 1;
   double poor_nrmse = 0.3;
   bool no_fallback = false;
+  bool no_check = false;
   int threads = 1;
   std::string out_path;
   std::string plot_dir;
@@ -83,11 +84,15 @@ void RunMpi(const ProfileCommandOptions& a,
   MpiSession session;
   const std::optional<std::string> validated = ShareFromRoot([&] {
     const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+  RequireWinklerFoundation(
+      dataset.params.track, "profile", a.dataset_path, "/params");
     WithProfileFlags([&] { return PlanLineProfile(dataset, o); });
     return std::string();
   });
   if (!validated) return;  // rank 0 reports the error
   const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+  RequireWinklerFoundation(
+      dataset.params.track, "profile", a.dataset_path, "/params");
   const ProfilePlan plan =
       WithProfileFlags([&] { return PlanLineProfile(dataset, o); });
   const int windows = static_cast<int>(plan.windows.size());
@@ -144,6 +149,7 @@ void RunProfile(const ProfileCommandOptions& a) {
   o.fit.band_hz = BandArgument(a.band);
   o.fit.global_evaluations = a.evaluations;
   o.fit.seed = a.seed;
+  o.fit.check_plausibility = !a.no_check;
   WithProfileFlags([&] { o.fit.Validate(); });
   RequireInRange(a.poor_nrmse, 0.0, 1e3, "--poor-nrmse", "0 < nrmse [-]");
   o.poor_nrmse = a.poor_nrmse;
@@ -168,6 +174,8 @@ void RunProfile(const ProfileCommandOptions& a) {
 #endif
   }
   const Dataset dataset = LoadDatasetFile(a.dataset_path, load);
+  RequireWinklerFoundation(
+      dataset.params.track, "profile", a.dataset_path, "/params");
   if (!a.quiet) {
     std::fprintf(
         stderr,
@@ -270,6 +278,7 @@ void AddProfileCommand(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag(
       "--no-fallback", a->no_fallback, "Never rerun poor fits globally");
+  AddNoCheckFlag(*cmd, a->no_check);
   cmd->add_option("-j,--threads", a->threads, "Threads (chains in parallel)")
       ->capture_default_str();
   cmd->add_option("--out", a->out_path, "Write the result to FILE (atomically)")

@@ -238,7 +238,14 @@ std::vector<Case> Cases() {
        {"d.json: /params/vehicle/m1: -1 is not a valid wheelset 1 mass",
         "positive number in kg"}},
       {"TruncatedDataset",
-       {{"d.json", [] { return DatasetText().substr(0, 5000); }}},
+       // Cut after a comma: a cut inside a number ("121127.") is a syntax
+       // error rather than the end of input, and where the 5000th byte falls
+       // depends on the length of the source path in the description.
+       {{"d.json",
+         [] {
+           const std::string text = DatasetText();
+           return text.substr(0, text.rfind(',', 5000) + 1);
+         }}},
        {"fit", "d.json"},
        {"d.json: line ", "unexpected end of input"}},
       {"ParameterFileGivenAsDataset",
@@ -367,12 +374,20 @@ std::vector<Case> Cases() {
        csv(""),
        Import("f.csv"),
        {"f.csv: found no data rows", "in N"}},
-      {"NaNInCsv",
-       csv("t,F1,F2,F3,F4\n0,1,2,3,4\n0.01,1,nan,3,4\n"),
+      // NaN and empty force cells are missing samples (written null); a
+      // missing time stamp and an infinite force are not.
+      {"InfInCsv",
+       csv("t,F1,F2,F3,F4\n0,1,2,3,4\n0.01,1,inf,3,4\n"),
        Import("f.csv"),
-       {"f.csv: line 3, column 3: the text \"nan\" is not a valid wheel 2 "
+       {"f.csv: line 3, column 3: the text \"inf\" is not a valid wheel 2 "
         "contact force",
         "finite number in N"}},
+      {"MissingTimeInCsv",
+       csv("t,F1,F2,F3,F4\n0,1,2,3,4\nNaN,1,2,3,4\n"),
+       Import("f.csv"),
+       {"f.csv: line 3, column 1: the text \"NaN\" (a missing sample) is not a "
+        "valid time t",
+        "the time column cannot have gaps"}},
       {"CsvNegativeRate",
        csv(kGoodCsv),
        {"import",
