@@ -45,6 +45,7 @@ void RunFrf(const FrfOptions& o) {
     RequireInRange(x, 0.0, 1e6, "--freq", "frequencies in (0, 1e6) Hz");
   const Parameters<double> p =
       WithSpeed(LoadParametersFile(o.params_path), o.speed);
+  RequireWinklerFoundation(p.track, "FRF", o.params_path);
   if (!(p.v > 0.0)) {
     throw InputError(
         o.params_path,

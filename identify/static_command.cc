@@ -83,6 +83,7 @@ void RunStatic(const StaticOptions& options) {
   CheckOutputPath(options.out_path, {options.params_path});
   const Parameters<double> p =
       WithSpeed(LoadParametersFile(options.params_path), options.speed);
+  RequireWinklerFoundation(p.track, "static solution", options.params_path);
   CheckStaticSolvable(p, options.params_path);
   const StaticSolution<double> sol = SolveStaticPaper(p);
   const std::string text = StaticSolutionToJson(sol, p).dump(2) + "\n";
