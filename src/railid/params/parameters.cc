@@ -73,6 +73,8 @@ std::string ParameterNameHint(const std::string& name,
   for (const ParameterInfo& info : ParameterTable()) names.push_back(info.name);
   const std::string hint = SuggestName(name, names);
   return hint.empty() ? "" : " (did you mean " + hint + "?)";
+}
+
 const char* FoundationModelName(FoundationModel model) {
   switch (model) {
     case FoundationModel::kWinkler:
