@@ -22,7 +22,7 @@
 namespace railid::cli {
 namespace {
 
-struct Options {
+struct ImportCommandOptions {
   std::string forces_path;
   std::string params_path;
   std::string irregularity_path;
@@ -69,7 +69,7 @@ CsvUnit Unit(const std::string& name,
   throw InputError("", flag, "\"" + name + "\": expected one of " + list);
 }
 
-CsvImportOptions ToCsvOptions(const Options& a) {
+CsvImportOptions ToCsvOptions(const ImportCommandOptions& a) {
   CsvImportOptions o;
   if (a.delimiter == ",") {
     o.dialect.delimiter = ',';
@@ -141,7 +141,7 @@ std::string Dialect(char delimiter, bool decimal_comma, std::size_t ignored) {
 }
 
 // The flag that would cure a plausibility finding of the forces / profile.
-std::string Cure(const PlausibilityFinding& f, const Options& a) {
+std::string Cure(const PlausibilityFinding& f, const ImportCommandOptions& a) {
   switch (f.problem) {
     case PlausibilityProblem::kForcesInKiloNewtons:
       return " (import with --force-unit kN)";
@@ -167,7 +167,7 @@ std::string Cure(const PlausibilityFinding& f, const Options& a) {
   }
 }
 
-void Run(const Options& a) {
+void RunImport(const ImportCommandOptions& a) {
   std::vector<std::string> inputs = {a.forces_path, a.params_path};
   if (!a.irregularity_path.empty()) inputs.push_back(a.irregularity_path);
   CheckOutputPath(a.out_path, inputs);
@@ -303,7 +303,7 @@ void Run(const Options& a) {
 }  // namespace
 
 void AddImportCommand(CLI::App& app) {
-  auto a = std::make_shared<Options>();
+  auto a = std::make_shared<ImportCommandOptions>();
   CLI::App* cmd = app.add_subcommand(
       "import",
       "Measured forces (CSV) + a parameter set (+ a measured irregularity "
@@ -370,7 +370,7 @@ void AddImportCommand(CLI::App& app) {
                   "Write the dataset to FILE (atomically) instead of stdout")
       ->type_name("FILE");
   cmd->add_flag("-q,--quiet", a->quiet, "Nothing on stderr but errors");
-  cmd->callback([a]() { Run(*a); });
+  cmd->callback([a]() { RunImport(*a); });
 }
 
 }  // namespace railid::cli

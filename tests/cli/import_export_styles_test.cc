@@ -27,7 +27,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace import_export_styles_test {
 
 using ::railid::testing::RunIdentify;
 using ::railid::testing::RunResult;
@@ -293,5 +293,5 @@ TEST_F(ImportExportStyles, HeaderUnitContradictingTheDeclaredOneIsAnError) {
                         "states kN but the column is read in N"));
 }
 
-}  // namespace
+}  // namespace import_export_styles_test
 }  // namespace railid

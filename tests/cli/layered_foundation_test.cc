@@ -21,7 +21,7 @@
 #include "testing/layered_fixtures.h"
 #include "testing/test_util.h"
 
-namespace {
+namespace layered_foundation_test {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
@@ -150,4 +150,4 @@ INSTANTIATE_TEST_SUITE_P(Models,
                          LayeredRefusal,
                          ::testing::Values("two_layer", "three_layer"));
 
-}  // namespace
+}  // namespace layered_foundation_test

@@ -23,7 +23,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plausibility_command_test {
 
 using ::railid::testing::RunIdentify;
 using ::railid::testing::RunResult;
@@ -136,5 +136,5 @@ TEST(PlausibilityChecks, NoCheckFitsAnywayAndTheResultSaysSo) {
                    .contains("plausibility_checks"));
 }
 
-}  // namespace
+}  // namespace plausibility_command_test
 }  // namespace railid

@@ -20,7 +20,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plausibility_test {
 
 using ::testing::HasSubstr;
 
@@ -161,5 +161,5 @@ TEST(Plausibility, LimitsAreValidated) {
   EXPECT_THROW(limits.Validate(), InputError);
 }
 
-}  // namespace
+}  // namespace plausibility_test
 }  // namespace railid

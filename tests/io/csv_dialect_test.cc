@@ -16,7 +16,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace csv_dialect_test {
 
 using ::railid::testing::CatchInputError;
 using ::testing::ElementsAre;
@@ -202,5 +202,5 @@ TEST(CsvMissing, AProfileGapNamesItsLine) {
   EXPECT_THAT(e.detail(), HasSubstr("cannot have gaps"));
 }
 
-}  // namespace
+}  // namespace csv_dialect_test
 }  // namespace railid

@@ -21,7 +21,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace foundation_json_test {
 
 using nlohmann::json;
 using ::railid::testing::CatchInputError;
@@ -217,5 +217,5 @@ TEST(Foundation, RefusalNamesTheEngineAndThePointer) {
       LoadParametersFile(kManchester).track, "FRF", "p.json"));
 }
 
-}  // namespace
+}  // namespace foundation_json_test
 }  // namespace railid

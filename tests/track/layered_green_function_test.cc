@@ -23,7 +23,7 @@
 #include "testing/gauss_kronrod.h"
 
 namespace railid {
-namespace {
+namespace layered_green_function_test {
 
 using Cx = std::complex<double>;
 constexpr double kPi = 3.14159265358979323846;
@@ -490,5 +490,5 @@ TEST(LayeredGreenFunction, JetDerivativesMatchCentralDifferences) {
   }
 }
 
-}  // namespace
+}  // namespace layered_green_function_test
 }  // namespace railid

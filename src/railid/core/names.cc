@@ -6,6 +6,14 @@
 #include <cstddef>
 
 namespace railid {
+
+std::string AsciiLower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) {
+    return static_cast<char>(std::tolower(c));
+  });
+  return s;
+}
+
 namespace {
 
 // Optimal-string-alignment distance of the lower-cased ASCII strings.

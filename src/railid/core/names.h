@@ -14,6 +14,9 @@ namespace railid {
 std::string ClosestName(const std::string& name,
                         const std::vector<std::string>& candidates);
 
+/// `s` with its ASCII letters in lower case (header names, unit words).
+std::string AsciiLower(std::string s);
+
 /// What `name` may have meant, for a "did you mean ...?" message: when
 /// `name` is two candidates written together ("EI" for E and I, "rhoA"),
 /// both ("E and I"); else the ClosestName; else the candidates tied at the

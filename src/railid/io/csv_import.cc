@@ -17,6 +17,7 @@
 
 #include "railid/core/error.h"
 #include "railid/core/format.h"
+#include "railid/core/names.h"
 #include "railid/io/csv_rows.h"
 
 namespace railid {
@@ -24,16 +25,8 @@ namespace {
 
 constexpr std::size_t kAbsent = std::numeric_limits<std::size_t>::max();
 
-
 std::string Columns(std::size_t n) {
   return std::to_string(n) + (n == 1 ? " column" : " columns");
-}
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
-  return s;
 }
 
 std::string ReadWholeFile(const std::string& path, const std::string& what) {
@@ -55,7 +48,7 @@ std::string ReadWholeFile(const std::string& path, const std::string& what) {
 
 // "t", "time", "t [s]", "Time (s)", "time_s", "Time [ms]" -> true.
 bool IsTimeName(std::string name) {
-  name = Lower(name);
+  name = AsciiLower(name);
   for (const char* suffix :
        {"[s]", "(s)", "_s", "/s", "[ms]", "(ms)", "_ms", "/ms"}) {
     const std::string s = suffix;
@@ -113,9 +106,9 @@ void CheckHeaderUnit(const CsvTable& table,
   if (stated == "\xC2\xB5m") stated = "um";  // µm
   const auto it =
       std::find_if(known.begin(), known.end(), [&](const std::string& k) {
-        return Lower(k) == stated;
+        return AsciiLower(k) == stated;
       });
-  if (it == known.end() || Lower(*it) == Lower(unit.name)) return;
+  if (it == known.end() || AsciiLower(*it) == AsciiLower(unit.name)) return;
   stated = *it;
   throw InputError("",
                    option,

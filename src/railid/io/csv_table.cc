@@ -9,20 +9,12 @@
 #include <limits>
 
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/core/names.h"
 #include "railid/core/parse.h"
 
 namespace railid {
 namespace {
-
-std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
-
-std::string Lower(std::string s) {
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) {
-    return static_cast<char>(std::tolower(c));
-  });
-  return s;
-}
 
 std::string Unquoted(const std::string& s) {
   if (s.size() >= 2 && s.front() == '"' && s.back() == '"')
@@ -89,13 +81,14 @@ std::string HeaderUnit(const std::string& raw) {
     if (open != 0) {
       const std::size_t at = name.rfind(open);
       if (at != std::string::npos && at > 0)
-        return Lower(TrimBlanks(name.substr(at + 1, name.size() - at - 2)));
+        return AsciiLower(
+            TrimBlanks(name.substr(at + 1, name.size() - at - 2)));
     }
   }
   for (const char sep : {'_', '/'}) {
     const std::size_t at = name.rfind(sep);
     if (at != std::string::npos && at > 0 && at + 1 < name.size()) {
-      const std::string unit = Lower(name.substr(at + 1));
+      const std::string unit = AsciiLower(name.substr(at + 1));
       for (const char* known : {"s", "ms", "n", "kn", "m", "mm", "um"})
         if (unit == known) return unit;
     }
@@ -164,7 +157,7 @@ CsvNumber ReadCsvNumber(const std::string& field,
                         const std::string& unit) {
   const std::string s = Normalised(field, decimal_comma);
   CsvNumber out;
-  if (s.empty() || Lower(s) == "nan") {
+  if (s.empty() || AsciiLower(s) == "nan") {
     out.missing = true;
     out.value = std::numeric_limits<double>::quiet_NaN();
     return out;
@@ -239,7 +232,8 @@ std::vector<std::size_t> ResolveCsvColumns(
     for (std::size_t c = 0; c < header.size() && found == header.size(); ++c)
       if (header[c] == name) found = c;
     for (std::size_t c = 0; c < header.size() && found == header.size(); ++c)
-      if (Lower(WithoutUnit(header[c])) == Lower(WithoutUnit(name))) found = c;
+      if (AsciiLower(WithoutUnit(header[c])) == AsciiLower(WithoutUnit(name)))
+        found = c;
     if (found == header.size()) {
       std::string names;
       for (const std::string& h : header)

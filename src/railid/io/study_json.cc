@@ -12,6 +12,7 @@
 
 #include "railid/core/check.h"
 #include "railid/core/error.h"
+#include "railid/core/format.h"
 #include "railid/design/algorithms.h"
 #include "railid/design/quantity_table.h"
 #include "railid/design/study.h"
@@ -22,8 +23,6 @@ namespace railid {
 namespace {
 
 using nlohmann::json;
-
-std::string Quoted(const std::string& s) { return "\"" + s + "\""; }
 
 std::string Format(double x) {
   std::ostringstream out;
@@ -325,11 +324,11 @@ void ReadObjective(const json& j, const JsonPath& at, Objective* o) {
 
 Parameters<double> ReadStudyParams(const json& j, const JsonPath& at) {
   if (j.is_string()) {
-    const std::string path =
-        ResolveReferencedFile(j,
-                              at,
-                              "the parameter file",
-                              "a railid parameter set (JSON, docs/parameters.md)");
+    const std::string path = ResolveReferencedFile(
+        j,
+        at,
+        "the parameter file",
+        "a railid parameter set (JSON, docs/parameters.md)");
     const Parameters<double> p = LoadParametersFile(path);
     RequireWinklerFoundation(p.track, "design-study", path);
     return p;
