@@ -17,7 +17,7 @@
 #include "testing/test_util.h"
 
 namespace railid {
-namespace {
+namespace plot_study_test {
 
 using ::railid::testing::ExpectPng;
 using ::railid::testing::HaveMatplotlib;
@@ -81,5 +81,5 @@ TEST(PlotStudy, OtherFormatIsBadInputAndWritesNothing) {
   EXPECT_FALSE(std::filesystem::exists(dir.Path("out")));
 }
 
-}  // namespace
+}  // namespace plot_study_test
 }  // namespace railid
