@@ -146,6 +146,39 @@ TEST_P(LayeredRefusal, EveryEngineRefusesALayeredTrack) {
   ExpectRefused({"sweep", study_, "--grid", "primary_k=3"}, "design-study");
 }
 
+// import only packages a record: it takes a layered parameter set (its
+// plausibility check uses the weight, which needs no track), and the fit of
+// the imported dataset is then refused like any other.
+TEST_P(LayeredRefusal, ImportKeepsTheFoundationAndFitRefusesIt) {
+  const ordered_json d = ordered_json::parse(ReadFile(dataset_));
+  std::string csv = "F1,F2,F3,F4\n";
+  const auto& f = d["record"]["contact_force"];
+  for (std::size_t i = 0; i < f[0].size(); ++i) {
+    for (int j = 0; j < 4; ++j) {
+      csv += (j ? "," : "") + f[j][i].dump();
+    }
+    csv += "\n";
+  }
+  const std::string forces = Write("forces.csv", csv);
+  const std::string imported = dir_->Path("imported.json");
+  const RunResult r = RunIdentify({"import",
+                                   "--forces",
+                                   forces,
+                                   "--params",
+                                   params_,
+                                   "--rate",
+                                   "256",
+                                   "--x0",
+                                   d["record"]["x0"].dump(),
+                                   "--out",
+                                   imported});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const ordered_json out = ordered_json::parse(ReadFile(imported));
+  EXPECT_EQ(out["params"]["track"]["foundation"]["model"], GetParam());
+  EXPECT_FALSE(out["params"]["track"].contains("s"));
+  ExpectRefused({"fit", imported}, "fit");
+}
+
 INSTANTIATE_TEST_SUITE_P(Models,
                          LayeredRefusal,
                          ::testing::Values("two_layer", "three_layer"));

@@ -11,7 +11,6 @@
 #include "railid/core/constants.h"
 #include "railid/core/error.h"
 #include "railid/core/format.h"
-#include "railid/coupled/static_solution.h"
 #include "railid/numerics/any_size_fft.h"
 #include "railid/params/parameters.h"
 
@@ -26,10 +25,13 @@ bool Near(double x, double target) {
 
 std::optional<PlausibilityFinding> ForceFinding(
     const Dataset& dataset, const PlausibilityLimits& limits) {
-  // Mean total contact force against the static one (eq. 18): the record
-  // holds the total force, static load included, compression positive.
-  const StaticSolution<double> statics = SolveStaticDirect(dataset.params);
-  double measured = 0.0, reference = 0.0;
+  // Mean total contact force against the static one: the record holds the
+  // total force, static load included, compression positive. By vertical
+  // equilibrium the four static contact forces of eq. 18 sum to the weight
+  // g (m1 + ... + M3) whatever the track, so a layered track, which the
+  // static solution does not know yet (issue 17), is checked too.
+  const double reference = Derive(dataset.params).total_weight;
+  double measured = 0.0;
   for (int i = 0; i < 4; ++i) {
     double sum = 0.0;
     std::size_t count = 0;
@@ -40,7 +42,6 @@ std::optional<PlausibilityFinding> ForceFinding(
     }
     if (count == 0) return std::nullopt;  // nothing to check
     measured += sum / static_cast<double>(count);
-    reference += statics.contact_force[i];
   }
   if (!(reference > 0.0)) return std::nullopt;
   const double ratio = measured / reference;

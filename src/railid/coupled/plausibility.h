@@ -3,8 +3,8 @@
 // `profile`, `batch`; docs/import.md): is the record's level that of the
 // parameter set's static wheel loads, and is the irregularity's size that of
 // measured track? A factor near 1000 is named as the unit mistake it most
-// likely is (kN for N, mm for m). Checked here because the static solution
-// (eq. 18) is the lowest layer that knows the static wheel loads.
+// likely is (kN for N, mm for m). The reference is the vehicle's weight, the
+// sum of the static contact forces of eq. 18 by vertical equilibrium.
 //
 // The speed is checked against the record's spectrum: within a bogie,
 // F1 - F2 vanishes at multiples of v / (L1 - L2) and F1 + F2 at the odd
